@@ -1,0 +1,36 @@
+# A ship at 10 m/s from 45 deg N: 24 h of runs, 90-degree turns and speed changes, with a
+# gentle roll and pitch sway. The ideal scheme (small-angle pendulums, exact initial moments,
+# no instrument errors): the computed position should stay within millimetres of the truth.
+# Every key is documented in REFERENCE.yaml.
+name: ship_45N_turns
+description: Ship, 10 m/s from 45 N, turns and speed changes, 24 h, ideal scheme
+duration: 86400          # s
+loop_rate: 100           # Hz
+output_interval: 10      # s between rows of results.csv
+route:
+  type: legs
+  start: {lat_deg: 45.0, lon_deg: 10.0, heading_deg: 30.0, speed: 10.0}
+  jerk_max: 0.05         # m/s^3
+  sway: {roll_amplitude_deg: 3.0, roll_period: 11.0, pitch_amplitude_deg: 1.0, pitch_period: 7.0}
+  legs:
+    - {type: great_circle, duration: 3000}
+    - {type: turn, heading_change_deg: 90, rate_deg_s: 0.5}
+    - {type: speed_change, to_speed: 6, acceleration: 0.05}
+    - {type: great_circle, duration: 3000}
+    - {type: turn, heading_change_deg: -90, rate_deg_s: 0.5}
+    - {type: speed_change, to_speed: 10, acceleration: 0.05}
+    - {type: great_circle, duration: 3000}
+    - {type: turn, heading_change_deg: 90, rate_deg_s: 0.5}
+    - {type: speed_change, to_speed: 6, acceleration: 0.05}
+    - {type: great_circle, duration: 3000}
+    - {type: turn, heading_change_deg: -90, rate_deg_s: 0.5}
+    - {type: speed_change, to_speed: 10, acceleration: 0.05}
+    - {type: great_circle, duration: 3000}
+    - {type: turn, to_heading_deg: 210, rate_deg_s: 0.5}
+    - {type: great_circle, duration: 20000}
+    - {type: turn, heading_change_deg: 45, rate_deg_s: 0.3}
+    - {type: great_circle, duration: 30000}
+initial:
+  platform_azimuth_deg: 0.0
+navigation:
+  form: direction_cosine

@@ -1,0 +1,61 @@
+// The results of a run: results.csv (one row per output sample) and summary.yaml. Written the
+// same way by the library's batch run and by the ROS nav_error_monitor, so both can be
+// compared byte for byte.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "free_azimuth_ins/closed_loop.h"
+
+namespace free_azimuth_ins {
+
+struct ResultRow {
+  double t = 0.0;
+  double lat_true = 0, lon_true = 0, lat_nav = 0, lon_nav = 0;  // rad
+  double azimuth_true = 0, azimuth_nav = 0;                     // rad
+  double pos_error = 0, tilt = 0, alpha = 0, beta = 0;
+  double theta = 0, psi = 0, N12 = 0, N34 = 0;
+  double heading = 0, speed = 0;
+  bool nav_valid = true;
+  Vector3d gimbal = Vector3d::Zero();
+  Vector3d precession = Vector3d::Zero();
+};
+ResultRow makeRow(const LoopSample& s);
+
+// Running figures over every step (not only the rows written).
+struct RunStats {
+  int64_t steps = 0;
+  double t_end = 0.0;
+  double max_pos_error = 0.0, final_pos_error = 0.0, max_pos_error_t = 0.0;
+  double max_tilt = 0.0, final_tilt = 0.0;
+  double max_azimuth_error = 0.0;
+  int64_t nav_invalid_steps = 0, gimbal_lock_warning_steps = 0, motor_saturated_steps = 0;
+  void add(const NavErrors& e, const NavSolution& nav, const PlatformStep& p);
+};
+
+class ResultsCsv {
+ public:
+  explicit ResultsCsv(const std::string& path);  // throws std::runtime_error naming the path
+  ~ResultsCsv();
+  ResultsCsv(const ResultsCsv&) = delete;
+  ResultsCsv& operator=(const ResultsCsv&) = delete;
+  void write(const ResultRow& r);
+  void flush();
+  static const char* header();
+
+ private:
+  std::FILE* f_ = nullptr;
+  std::string path_;
+};
+
+struct SummaryInfo {
+  std::string scenario, mode;
+  double duration = 0.0, loop_rate = 0.0;
+  double wall_time = 0.0;
+  bool interrupted = false;
+  std::string note;
+};
+void writeSummary(const std::string& path, const SummaryInfo& info, const RunStats& stats);
+
+}  // namespace free_azimuth_ins

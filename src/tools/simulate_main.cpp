@@ -1,0 +1,73 @@
+// simulate <scenario.yaml> --output <dir> [--library]
+// Headless batch run: writes <dir>/results.csv and <dir>/summary.yaml.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "free_azimuth_ins/batch_run.h"
+#include "free_azimuth_ins/scenario_yaml.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) {
+  g_stop = true;
+}
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: simulate <scenario.yaml> --output <dir> [--library] [--quiet]\n"
+               "  --library  run the ROS-free library loop (no roscore needed)\n");
+  return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path, out_dir;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--output" && i + 1 < argc) {
+      out_dir = argv[++i];
+    } else if (a == "--library") {
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "-h" || a == "--help") {
+      return usage();
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "simulate: unknown option '%s'\n", a.c_str());
+      return usage();
+    } else if (scenario_path.empty()) {
+      scenario_path = a;
+    } else {
+      std::fprintf(stderr, "simulate: unexpected argument '%s'\n", a.c_str());
+      return usage();
+    }
+  }
+  if (scenario_path.empty() || out_dir.empty())
+    return usage();
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    const free_azimuth_ins::Scenario sc = free_azimuth_ins::loadScenarioFile(scenario_path);
+    free_azimuth_ins::BatchOptions opt;
+    opt.output_dir = out_dir;
+    opt.progress_interval = quiet ? 0.0 : 5.0;
+    opt.stop = &g_stop;
+    free_azimuth_ins::SummaryInfo info;
+    const free_azimuth_ins::RunStats st = free_azimuth_ins::runBatch(sc, opt, &info);
+    std::printf(
+        "%s: %lld steps, %.0f s simulated in %.2f s (%.0fx real time)%s\n"
+        "  max position error %.4g m, final %.4g m, max tilt %.4g rad\n"
+        "  results: %s/results.csv, %s/summary.yaml\n",
+        sc.name.c_str(), static_cast<long long>(st.steps), st.t_end, info.wall_time,
+        info.wall_time > 0 ? st.t_end / info.wall_time : 0.0,
+        info.interrupted ? " (interrupted)" : "", st.max_pos_error, st.final_pos_error, st.max_tilt,
+        out_dir.c_str(), out_dir.c_str());
+    return info.interrupted ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "simulate: %s\n", e.what());
+    return 1;
+  }
+}
