@@ -42,7 +42,7 @@ class LegRoute : public Route {
  public:
   LegRoute(const LegRouteSpec& spec, const EarthModel& earth);  // throws ConfigError
   VehicleState at(double t) const override;
-  double endTime() const override { return pieces_.empty() ? 0.0 : pieces_.back().t1; }
+  double endTime() const override { return end_time_; }
   std::string describe() const override;
   int pieceCount() const { return static_cast<int>(pieces_.size()); }
 
@@ -65,6 +65,7 @@ class LegRoute : public Route {
   EarthModel earth_;
   std::vector<Piece> pieces_;
   std::vector<double> starts_;
+  double end_time_ = 0.0;
 };
 
 }  // namespace free_azimuth_ins

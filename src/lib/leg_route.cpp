@@ -180,7 +180,8 @@ LegRoute::LegRoute(const LegRouteSpec& spec, const EarthModel& earth) : spec_(sp
                       "the legs leave nothing to do: every leg has zero length");
   for (size_t i = 1; i < pieces_.size(); ++i)
     breakpoints_.push_back(pieces_[i].t0);
-  breakpoints_.push_back(pieces_.back().t1);
+  end_time_ = pieces_.back().t1;
+  breakpoints_.push_back(end_time_);
   // After the last leg the vehicle keeps its speed on a great circle.
   push(std::numeric_limits<double>::infinity(), 0, 0, 0, 0, -1);
   pieces_.back().t1 = std::numeric_limits<double>::infinity();
