@@ -1,0 +1,477 @@
+#!/usr/bin/python3
+"""Tests for scripts/report.py (no ROS needed).
+
+    /usr/bin/python3 -m unittest discover -s test -p 'test_report.py' -v     (from the package)
+
+Uses numpy and matplotlib from Debian (/usr/bin/python3). The script under test is
+scripts/report.py beside this folder, or $REPORT_PY if set (to run the tests against a copy).
+"""
+
+import importlib.util
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPORT_PY = os.environ.get("REPORT_PY") or os.path.join(HERE, "..", "scripts", "report.py")
+REPORT_PY = os.path.abspath(REPORT_PY)
+
+
+def _load_module():
+    spec = importlib.util.spec_from_file_location("report_under_test", REPORT_PY)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+report = _load_module()
+
+HEADER = (
+    "t,lat_true_deg,lon_true_deg,lat_nav_deg,lon_nav_deg,azimuth_true_deg,azimuth_nav_deg,"
+    "pos_error_m,tilt_rad,alpha_rad,beta_rad,theta_rad,psi_rad,N12,N34,heading_true_deg,"
+    "speed_mps,nav_valid,gimbal_outer_deg,gimbal_middle_deg,gimbal_inner_deg,delta_deg,"
+    "gamma_deg,epsilon_deg"
+).split(",")
+
+R = 6371000.0
+J = 9.81
+SCHULER_S = 2 * math.pi * math.sqrt(R / J)  # 5063.5 s = 84.39 min
+CHOSEN_S = 2.5 * 3600.0  # the second injected period
+PNGS = ("position_error.png", "tilt.png", "azimuth.png", "tilt_spectrum.png", "track.png")
+
+
+def synthetic_columns(duration=86400.0, dt=60.0, alpha=None, beta=None, speed=10.0,
+                      lat0=45.0, lat_rate=0.0):
+    """A plausible run: moving east at `speed` from (lat0, 10 E), with the given tilt series
+    (functions of t). Returns {column: array} with every column of the real results.csv."""
+    t = np.arange(0.0, duration + 0.5 * dt, dt)
+    n = len(t)
+    lat = lat0 + lat_rate * t
+    lon = 10.0 + np.degrees(speed * t / (R * math.cos(math.radians(lat0))))
+    lon = (lon + 180.0) % 360.0 - 180.0
+    a = alpha(t) if alpha else np.zeros(n)
+    b = beta(t) if beta else np.zeros(n)
+    az_true = (5.0 + 0.01 * t / 3600.0) % 360.0
+    cols = {c: np.zeros(n) for c in HEADER}
+    cols.update(
+        t=t, lat_true_deg=lat, lon_true_deg=lon,
+        lat_nav_deg=lat + 1e-7 * np.sin(t / 3000.0), lon_nav_deg=lon + 1e-7,
+        azimuth_true_deg=az_true, azimuth_nav_deg=az_true + 2e-4 * np.sin(t / 5000.0),
+        pos_error_m=1e-3 + 1e-6 * t, tilt_rad=np.hypot(a, b), alpha_rad=a, beta_rad=b,
+        heading_true_deg=np.full(n, 90.0), speed_mps=np.full(n, speed), nav_valid=np.ones(n),
+        delta_deg=np.full(n, 90.0), gamma_deg=np.full(n, 90.0), epsilon_deg=np.full(n, 90.0),
+    )
+    return cols
+
+
+def write_csv(path, cols, header=None):
+    header = header or [c for c in HEADER if c in cols]
+    with open(path, "w") as f:
+        f.write(",".join(header) + "\n")
+        for i in range(len(cols["t"])):
+            f.write(",".join("%.17g" % cols[c][i] for c in header) + "\n")
+
+
+SUMMARY_YAML = """# free_azimuth_ins run summary
+scenario: "synthetic_test"
+mode: library
+interrupted: false
+duration_s: 86400
+steps: 8640001
+max_position_error_m: 0.087654321
+final_position_error_m: 0.0864
+max_tilt_rad: 1.23e-06
+max_azimuth_error_rad: 3.4e-09
+wall_time_s: 27.4
+realtime_factor: 3148.91
+"""
+
+
+def two_tone(t):
+    """alpha: Schuler dominant; beta: the chosen period dominant."""
+    w_s, w_c = 2 * math.pi / SCHULER_S, 2 * math.pi / CHOSEN_S
+    alpha = 1.0e-6 * np.sin(w_s * t + 0.3) + 3.0e-7 * np.sin(w_c * t + 1.1)
+    beta = 2.0e-7 * np.cos(w_s * t) + 8.0e-7 * np.sin(w_c * t + 0.4)
+    return alpha, beta
+
+
+def run_report(*args):
+    p = subprocess.run([sys.executable, REPORT_PY] + list(args), capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+def parse_period(text):
+    """'84.39 min' -> seconds."""
+    m = re.fullmatch(r"([0-9.eE+-]+) (s|min|h|d)", text.strip())
+    if not m:
+        raise AssertionError("cannot parse period %r" % text)
+    return float(m.group(1)) * {"s": 1, "min": 60, "h": 3600, "d": 86400}[m.group(2)]
+
+
+def summary_peaks(text, component):
+    """Periods (s) of the 'component: peak at X' lines of summary.md, in order."""
+    return [parse_period(m) for m in
+            re.findall(r"^- %s: peak at ([0-9.eE+-]+ (?:s|min|h|d))," % component, text, re.M)]
+
+
+def png_chunks(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise AssertionError("%s is not a PNG" % path)
+    out, pos = [], 8
+    while pos < len(data):
+        (length,) = struct.unpack(">I", data[pos:pos + 4])
+        out.append((data[pos + 4:pos + 8].decode("ascii"), data[pos + 8:pos + 8 + length]))
+        pos += 12 + length
+    return out
+
+
+class TmpDirCase(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="test_report_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def path(self, *p):
+        return os.path.join(self.tmp, *p)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+class PeakFindingTest(unittest.TestCase):
+    """find_peaks() on amplitude_spectrum() of known sinusoids."""
+
+    def spectrum(self, x, dt):
+        return report.amplitude_spectrum(x, dt)
+
+    def test_single_schuler_tone_period_amplitude_and_no_sidelobes(self):
+        dt = 10.0
+        t = np.arange(0, 86400 + dt, dt)
+        x = 2.5e-6 * np.sin(2 * math.pi * t / SCHULER_S + 0.7) + 1e-6 * t / 86400  # + a trend
+        f, amp = self.spectrum(x, dt)
+        peaks = report.find_peaks(f, amp, f_min=1 / 86400)
+        self.assertEqual(len(peaks), 1, peaks)  # side lobes (0.028) are below min_rel
+        self.assertAlmostEqual(peaks[0].period_s / SCHULER_S, 1.0, delta=0.001)
+        self.assertAlmostEqual(peaks[0].amplitude / 2.5e-6, 1.0, delta=0.02)
+
+    def test_two_tones_strongest_first_within_one_percent(self):
+        dt = 60.0
+        t = np.arange(0, 86400 + dt, dt)
+        alpha, beta = two_tone(t)
+        for x, first, second in ((alpha, SCHULER_S, CHOSEN_S), (beta, CHOSEN_S, SCHULER_S)):
+            f, amp = self.spectrum(x, dt)
+            peaks = report.find_peaks(f, amp, f_min=1 / 86400)
+            self.assertGreaterEqual(len(peaks), 2, peaks)
+            self.assertLess(abs(peaks[0].period_s / first - 1), 0.01, peaks)
+            self.assertLess(abs(peaks[1].period_s / second - 1), 0.01, peaks)
+            self.assertGreater(peaks[0].amplitude, peaks[1].amplitude)
+
+    def test_refinement_beats_the_bin_spacing(self):
+        # A coarse spectrum (no zero padding): bins are 1/T apart, 5.9 % at Schuler over 24 h.
+        dt = 60.0
+        t = np.arange(0, 86400 + dt, dt)
+        x = np.sin(2 * math.pi * t / 6000.0)
+        f, amp = report.amplitude_spectrum(x, dt, pad_factor=1)
+        p = report.find_peaks(f, amp, f_min=1 / 86400)[0]
+        self.assertLess(abs(p.period_s / 6000.0 - 1), 0.005, p)
+
+    def test_band_limits(self):
+        dt = 60.0
+        t = np.arange(0, 86400 + dt, dt)
+        alpha, _ = two_tone(t)
+        f, amp = self.spectrum(alpha, dt)
+        peaks = report.find_peaks(f, amp, f_min=1 / 86400, f_max=1.0 / 7000.0)  # only 2.5 h
+        self.assertEqual(len(peaks), 1, peaks)
+        self.assertLess(abs(peaks[0].period_s / CHOSEN_S - 1), 0.01)
+
+    def test_no_signal_no_peaks(self):
+        f, amp = self.spectrum(np.zeros(500), 10.0)
+        self.assertEqual(report.find_peaks(f, amp), [])
+        f, amp = self.spectrum(3e-6 + 1e-9 * np.arange(500), 10.0)  # a pure trend
+        self.assertEqual(report.find_peaks(f, amp), [])
+
+
+class TheoryTest(unittest.TestCase):
+    def test_schuler_and_chapter3_frequencies(self):
+        c = report.EarthConstants(R, 7.292115e-5, J, J)
+        schuler, along, across, fouc, earth = report.theoretical_lines(c, 3000.0, 30.0)
+        self.assertAlmostEqual(1 / schuler.freq_hz / 60, 84.39, delta=0.01)
+        g_app = J - 3000.0 ** 2 / R
+        self.assertAlmostEqual(along.freq_hz, math.sqrt(g_app / R) / (2 * math.pi), delta=1e-12)
+        self.assertAlmostEqual(1 / along.freq_hz / 60, 91.21, delta=0.01)
+        self.assertAlmostEqual(across.freq_hz, math.sqrt(J / R) / (2 * math.pi), delta=1e-12)
+        self.assertAlmostEqual(fouc.freq_hz, 7.292115e-5 * 0.5 / (2 * math.pi), delta=1e-12)
+        self.assertAlmostEqual(1 / earth.freq_hz / 3600, 23.934, delta=0.001)
+
+    def test_chapter3_lines_only_when_they_differ_visibly(self):
+        c = report.EarthConstants(R, 7.292115e-5, J, J)
+        band = (1 / 86400.0, 3 / 3600.0)
+        slow, _ = report.select_lines(report.theoretical_lines(c, 10.0, 45.0), band)
+        fast, _ = report.select_lines(report.theoretical_lines(c, 3000.0, 45.0), band)
+        self.assertFalse(any("ch3" in ln.key for ln in slow), slow)
+        self.assertTrue(any(ln.key == "ch3_along" for ln in fast), fast)
+        # Schuler (scheme g = j) and ch.3 sqrt(j/R) coincide: drawn once
+        self.assertEqual(len([ln for ln in fast if "schuler" in ln.key]), 1)
+        self.assertIn("ch3_across", [ln for ln in fast if "schuler" in ln.key][0].key)
+
+    def test_lines_outside_band_and_zero_earth_rate(self):
+        c = report.EarthConstants(R, 7.292115e-5, J, J)
+        lines, notes = report.select_lines(report.theoretical_lines(c, 10.0, 45.0),
+                                           (1 / 86400.0, 3 / 3600.0))
+        keys = [ln.key for ln in lines]
+        self.assertIn("earth", keys)  # 23.93 h fits in 24 h
+        self.assertNotIn("foucault", keys)  # 33.8 h does not
+        self.assertTrue(any("Foucault" in n for n in notes), notes)
+        c0 = report.EarthConstants(R, 0.0, J, J)
+        lines, notes = report.select_lines(report.theoretical_lines(c0, 10.0, 45.0),
+                                           (1 / 86400.0, 3 / 3600.0))
+        self.assertEqual([ln.key for ln in lines], ["schuler"])
+
+    def test_azimuth_wrap_and_units(self):
+        np.testing.assert_allclose(report.wrap180(np.array([0.1 - 359.9, 359.9 - 0.1, 180.5])),
+                                   [0.2, -0.2, -179.5], atol=1e-9)
+        self.assertEqual(report.azimuth_units(0.5)[0], "arcsec")
+        self.assertEqual(report.azimuth_units(2.0)[0], "deg")
+
+
+class ScenarioYamlTest(TmpDirCase):
+    FLOW = "name: x\nduration: 10\nearth: {R: 6000000, U: 0, j: 9.7}\nscheme: {g: 9.5, H: 2}\n"
+    BLOCK = ("name: x\nearth:\n  R: 6000000   # m\n  U: 0\n  j: 9.7\nscheme:\n  g: 9.5\n"
+             "  pendulum:\n    g: 1\nroute:\n  type: legs\n")
+
+    def check_both_readers(self, text, expected):
+        p = self.path("s.yaml")
+        with open(p, "w") as f:
+            f.write(text)
+        for use in (True, False):
+            self.assertEqual(tuple(report.read_scenario_constants(p, use_pyyaml=use)), expected,
+                             "use_pyyaml=%s" % use)
+
+    def test_flow_and_block(self):
+        self.check_both_readers(self.FLOW, (6e6, 0.0, 9.7, 9.5))
+        self.check_both_readers(self.BLOCK, (6e6, 0.0, 9.7, 9.5))
+
+    def test_defaults_and_auto(self):
+        self.check_both_readers("name: x\nscheme: {g: auto}\n", (R, 7.292115e-5, J, J))
+        self.check_both_readers("name: x\nearth: {j: 9.0}\n", (R, 7.292115e-5, 9.0, 9.0))
+
+    def test_bad_value(self):
+        p = self.path("bad.yaml")
+        with open(p, "w") as f:
+            f.write("earth: {R: big}\n")
+        with self.assertRaisesRegex(report.ReportError, "earth.R.*not a number"):
+            report.read_scenario_constants(p)
+
+
+class BagStubTest(TmpDirCase):
+    def test_load_bag_raises_clear_error(self):
+        with self.assertRaisesRegex(report.BagInputUnavailable, "bag input not available yet"):
+            report.load_bag(self.path("run.bag"))
+        self.assertTrue(issubclass(report.BagInputUnavailable, report.ReportError))
+
+    def test_no_fallback_to_a_csv_beside_the_bag(self):
+        write_csv(self.path("results.csv"), synthetic_columns(duration=3600))
+        with open(self.path("run.bag"), "wb") as f:
+            f.write(b"#ROSBAG V2.0\n")
+        with self.assertRaisesRegex(report.ReportError, "bag input not available yet"):
+            report.load_input(self.path("run.bag"))
+        rc, _, err = run_report(self.path("run.bag"), "--output", self.path("out"))
+        self.assertEqual(rc, 1)
+        self.assertIn("run.bag: bag input not available yet", err)
+        self.assertNotIn("Traceback", err)
+        self.assertFalse(os.path.exists(self.path("out")))
+
+
+class EndToEndTest(TmpDirCase):
+    def make_run(self, name="run", **kw):
+        d = self.path(name)
+        os.makedirs(d)
+        cols = synthetic_columns(**kw)
+        write_csv(os.path.join(d, "results.csv"), cols)
+        with open(os.path.join(d, "summary.yaml"), "w") as f:
+            f.write(SUMMARY_YAML)
+        return d, cols
+
+    def test_outputs_and_dominant_peaks(self):
+        d, _ = self.make_run(alpha=lambda t: two_tone(t)[0], beta=lambda t: two_tone(t)[1])
+        out = self.path("out")
+        rc, _, err = run_report(d, "--output", out)
+        self.assertEqual(rc, 0, err)
+        for name in PNGS:
+            p = os.path.join(out, name)
+            self.assertTrue(os.path.isfile(p), name)
+            self.assertGreater(os.path.getsize(p), 5000, name)
+            png_chunks(p)  # a well-formed PNG
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        for name in PNGS:
+            self.assertIn("](%s)" % name, md)
+        a, b = summary_peaks(md, "alpha"), summary_peaks(md, "beta")
+        self.assertTrue(a and b, md)
+        self.assertLess(abs(a[0] / SCHULER_S - 1), 0.01, md)  # the dominant alpha peak
+        self.assertLess(abs(b[0] / CHOSEN_S - 1), 0.01, md)  # the dominant beta peak
+        self.assertTrue(any(abs(p / CHOSEN_S - 1) < 0.01 for p in a[1:]), md)
+        self.assertRegex(md, r"peak at 84\.[34]\d* min, .*; Schuler √\(g/R\) 84\.39 min")
+        # numbers from summary.yaml and from the CSV
+        self.assertIn("synthetic_test", md)
+        self.assertIn("0.08765 m", md)  # max position error, summary.yaml
+        self.assertIn("3149", md)  # real-time factor
+        self.assertIn("8640001", md)  # steps
+        self.assertRegex(md, r"max azimuth error \| 0\.72 arcsec")  # 2e-4 deg, from the CSV
+        self.assertRegex(md, r"duration \| 24 h")
+
+    def test_csv_path_without_summary_and_scenario_yaml(self):
+        # 3 km/s on a non-rotating sphere: the ch.3 lines and the "U = 0" note.
+        d, _ = self.make_run(duration=36000, dt=20.0, speed=3000.0, lat0=0.0,
+                             alpha=lambda t: 1e-5 * np.sin(2 * math.pi * t / SCHULER_S))
+        os.remove(os.path.join(d, "summary.yaml"))
+        scen = self.path("scen.yaml")
+        with open(scen, "w") as f:
+            f.write("name: ch3\nearth: {U: 0}\nroute: {type: legs}\n")
+        out = self.path("out")
+        rc, _, err = run_report(os.path.join(d, "results.csv"), "--output", out,
+                                "--scenario-yaml", scen, "--title", "Chapter three")
+        self.assertEqual(rc, 0, err)
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertTrue(md.startswith("# Chapter three\n"), md[:80])
+        self.assertIn("ch.3 along-track", md)
+        self.assertIn("91.21 min", md)
+        self.assertIn("U = 0", md)
+        self.assertIn("real-time factor | n/a", md)
+
+    def test_polar_route_and_uneven_time(self):
+        # 60 N to 85 N (polar projection); drop every 7th row (resampled spectrum).
+        cols = synthetic_columns(duration=36000, dt=30.0, lat0=60.0, lat_rate=25.0 / 36000,
+                                 alpha=lambda t: 1e-6 * np.sin(2 * math.pi * t / SCHULER_S))
+        keep = np.arange(len(cols["t"])) % 7 != 3
+        cols = {k: v[keep] for k, v in cols.items()}
+        write_csv(self.path("results.csv"), cols)
+        out = self.path("out")
+        rc, _, err = run_report(self.path("results.csv"), "--output", out)
+        self.assertEqual(rc, 0, err)
+        with open(os.path.join(out, "summary.md")) as f:
+            md = f.read()
+        self.assertIn("resampled", md)
+        self.assertLess(abs(summary_peaks(md, "alpha")[0] / SCHULER_S - 1), 0.01, md)
+        self.assertTrue(os.path.isfile(os.path.join(out, "track.png")))
+
+    def test_two_runs_byte_identical_and_no_metadata(self):
+        d, _ = self.make_run(alpha=lambda t: two_tone(t)[0], beta=lambda t: two_tone(t)[1])
+        outs = [self.path("out1"), self.path("out2")]
+        for o in outs:
+            rc, _, err = run_report(d, "--output", o)
+            self.assertEqual(rc, 0, err)
+        for name in PNGS + ("summary.md",):
+            with open(os.path.join(outs[0], name), "rb") as f1, \
+                    open(os.path.join(outs[1], name), "rb") as f2:
+                self.assertEqual(f1.read(), f2.read(), "%s differs between two runs" % name)
+        for name in PNGS:
+            kinds = [k for k, _ in png_chunks(os.path.join(outs[0], name))]
+            for k in ("tEXt", "iTXt", "zTXt", "tIME"):
+                self.assertNotIn(k, kinds, "%s has a %s chunk (version or date)" % (name, k))
+
+
+class BadInputTest(TmpDirCase):
+    """Each user error: exit 1, one message naming the file and the problem, no traceback,
+    nothing written."""
+
+    def good_cols(self):
+        return synthetic_columns(duration=7200, dt=60.0,
+                                 alpha=lambda t: 1e-6 * np.sin(t / 800.0))
+
+    def expect_error(self, path, pattern):
+        out = self.path("out")
+        rc, stdout, err = run_report(path, "--output", out)
+        self.assertEqual(rc, 1, "rc=%d stdout=%r stderr=%r" % (rc, stdout, err))
+        self.assertNotIn("Traceback", err)
+        self.assertIn(path, err)
+        self.assertRegex(err, pattern)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertFalse(os.path.exists(out), "output written despite the error")
+
+    def test_missing_file(self):
+        self.expect_error(self.path("nope.csv"), "file not found")
+
+    def test_run_dir_without_results(self):
+        os.makedirs(self.path("empty_run"))
+        self.expect_error(self.path("empty_run"), "no results.csv")
+
+    def test_empty_file(self):
+        open(self.path("empty.csv"), "w").close()
+        self.expect_error(self.path("empty.csv"), "file is empty")
+
+    def test_header_only_and_one_row(self):
+        cols = self.good_cols()
+        write_csv(self.path("h.csv"), {k: v[:0] for k, v in cols.items()})
+        self.expect_error(self.path("h.csv"), r"fewer than 2 data rows \(found 0\)")
+        write_csv(self.path("one.csv"), {k: v[:1] for k, v in cols.items()})
+        self.expect_error(self.path("one.csv"), r"fewer than 2 data rows \(found 1\)")
+
+    def test_missing_column(self):
+        header = [c for c in HEADER if c != "alpha_rad"]
+        write_csv(self.path("m.csv"), self.good_cols(), header=header)
+        self.expect_error(self.path("m.csv"), r"missing column\(s\) alpha_rad")
+
+    def test_nan(self):
+        cols = self.good_cols()
+        cols["beta_rad"][5] = float("nan")
+        write_csv(self.path("nan.csv"), cols)
+        self.expect_error(self.path("nan.csv"), r"line 7: column beta_rad is nan")
+
+    def test_time_backwards_and_repeated(self):
+        cols = self.good_cols()
+        cols["t"][10] = cols["t"][8]
+        write_csv(self.path("back.csv"), cols)
+        self.expect_error(self.path("back.csv"), r"line 12: time is not increasing")
+        cols = self.good_cols()
+        cols["t"][4] = cols["t"][3]
+        write_csv(self.path("rep.csv"), cols)
+        self.expect_error(self.path("rep.csv"), r"line 6: time is not increasing")
+
+    def test_not_a_number_and_ragged_row(self):
+        write_csv(self.path("txt.csv"), self.good_cols())
+        with open(self.path("txt.csv")) as f:
+            lines = f.read().splitlines()
+        bad = lines[:]
+        fields = bad[3].split(",")
+        fields[1] = "abc"  # lat_true_deg of the third data row (line 4)
+        bad[3] = ",".join(fields)
+        with open(self.path("txt.csv"), "w") as f:
+            f.write("\n".join(bad) + "\n")
+        self.expect_error(self.path("txt.csv"), r"line 4: column lat_true_deg: 'abc' is not a number")
+        ragged = lines[:]
+        ragged[2] = ragged[2] + ",1"
+        with open(self.path("rag.csv"), "w") as f:
+            f.write("\n".join(ragged) + "\n")
+        self.expect_error(self.path("rag.csv"), r"line 3: 25 fields, the header has 24")
+
+    def test_bad_scenario_yaml(self):
+        write_csv(self.path("ok.csv"), self.good_cols())
+        rc, _, err = run_report(self.path("ok.csv"), "--output", self.path("out"),
+                                "--scenario-yaml", self.path("missing.yaml"))
+        self.assertEqual(rc, 1)
+        self.assertIn("missing.yaml: scenario file not found", err)
+        self.assertNotIn("Traceback", err)
+
+    def test_validate_columns_directly(self):
+        # The same checks serve the future bag reader (a dict without line numbers).
+        cols = self.good_cols()
+        cols["t"] = cols["t"][::-1].copy()
+        with self.assertRaisesRegex(report.ReportError, r"src: row 2: time is not increasing"):
+            report.validate_columns(cols, "src")
+
+
+if __name__ == "__main__":
+    unittest.main()
