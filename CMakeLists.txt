@@ -80,6 +80,12 @@ if(CATKIN_ENABLE_TESTING)
     test_frequency_fit
     test_scenario_yaml
   )
+  # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
+  foreach(t test_urdf test_report)
+    catkin_run_tests_target(pyunit ${t} pyunit-${t}.xml
+      COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py --junit-xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${t}.xml"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endforeach()
   foreach(t ${FAI_GTESTS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.cpp)
       catkin_add_gtest(${t} test/${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

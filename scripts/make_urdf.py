@@ -187,16 +187,16 @@ HOUSINGS = [
 HOUSING_TEXT = {
     1: "Gyro 1 of the x pair 1-2: precession angle delta about an axis parallel to z of Pi; "
        "spin H1 = (cos delta, sin delta, 0), +y at delta = pi/2 (2.7).",
-    2: "Gyro 2 of the x pair 1-2: precession angle -delta (anti-parallelogram, mimic of 1); "
-       "spin H2 = (cos delta, -sin delta, 0), -y at delta = pi/2 (2.7).",
+    2: "Gyro 2 of the x pair 1-2: turns by minus housing 1's deviation (anti-parallelogram, "
+       "mimic of 1); spin H2 = (cos delta, -sin delta, 0), -y at delta = pi/2 (2.7).",
     3: "Gyro 3 of the y pair 3-4: precession angle gamma about an axis parallel to z of Pi; "
        "spin H3 = (sin gamma, -cos gamma, 0), +x at gamma = pi/2 (2.12).",
-    4: "Gyro 4 of the y pair 3-4: precession angle -gamma (anti-parallelogram, mimic of 3); "
-       "spin H4 = (-sin gamma, -cos gamma, 0), -x at gamma = pi/2 (2.12).",
+    4: "Gyro 4 of the y pair 3-4: turns by minus housing 3's deviation (anti-parallelogram, "
+       "mimic of 3); spin H4 = (-sin gamma, -cos gamma, 0), -x at gamma = pi/2 (2.12).",
     5: "Gyro 5 of the z pair 5-6: precession angle epsilon about an axis parallel to x of Pi; "
        "spin H5 = (0, sin eps, -cos eps), +y at eps = pi/2 (2.17).",
-    6: "Gyro 6 of the z pair 5-6: precession angle -epsilon (anti-parallelogram, mimic of 5); "
-       "spin H6 = (0, -sin eps, -cos eps), -y at eps = pi/2 (2.17).",
+    6: "Gyro 6 of the z pair 5-6: turns by minus housing 5's deviation (anti-parallelogram, "
+       "mimic of 5); spin H6 = (0, -sin eps, -cos eps), -y at eps = pi/2 (2.17).",
 }
 
 PENDULUM_LEN = 0.075     # pivot to bob centre
@@ -527,10 +527,12 @@ def build(prefix):
     for n, pivot, axis in PENDULUMS:
         if n == 7:
             w.comment(1, "Pendulum 7: swings about the x axis of Pi, angle theta (positive "
-                         "about +x, in the yz plane); hangs along -z at theta = 0.")
+                         "about +x, in the yz plane); hangs along -z at theta = 0, toward +y for "
+                         "theta > 0. Equilibrium theta = atan2(-f_y, f_z).")
         else:
             w.comment(1, "Pendulum 8: swings about the y axis of Pi, angle psi (positive "
-                         "about +y, in the xz plane); hangs along -z at psi = 0.")
+                         "about +y, in the xz plane); hangs along -z at psi = 0, toward -x for "
+                         "psi > 0. Equilibrium psi = atan2(f_x, f_z).")
         write_joint(w, "pendulum_%d_joint" % n, "revolute", "platform", "pendulum_%d" % n,
                     xyz=pivot, axis=axis,
                     limit=(-PENDULUM_LIMIT, PENDULUM_LIMIT) + LIMITS["pendulum"])

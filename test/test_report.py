@@ -474,4 +474,6 @@ class BadInputTest(TmpDirCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import junit_unittest  # noqa: E402
+    sys.exit(junit_unittest.main(sys.argv, "test_report"))

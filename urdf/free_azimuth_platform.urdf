@@ -737,7 +737,7 @@
     </visual>
   </link>
 
-  <!-- Gyro 2 of the x pair 1-2: precession angle -delta (anti-parallelogram, mimic of 1); spin H2 = (cos delta, -sin delta, 0), -y at delta = pi/2 (2.7). -->
+  <!-- Gyro 2 of the x pair 1-2: turns by minus housing 1's deviation (anti-parallelogram, mimic of 1); spin H2 = (cos delta, -sin delta, 0), -y at delta = pi/2 (2.7). -->
   <!-- Joint angle: deviation e = precession angle - pi/2; limits +-0.5 rad. -->
   <joint name="housing_2_joint" type="revolute">
     <parent link="platform"/>
@@ -904,7 +904,7 @@
     </visual>
   </link>
 
-  <!-- Gyro 4 of the y pair 3-4: precession angle -gamma (anti-parallelogram, mimic of 3); spin H4 = (-sin gamma, -cos gamma, 0), -x at gamma = pi/2 (2.12). -->
+  <!-- Gyro 4 of the y pair 3-4: turns by minus housing 3's deviation (anti-parallelogram, mimic of 3); spin H4 = (-sin gamma, -cos gamma, 0), -x at gamma = pi/2 (2.12). -->
   <!-- Joint angle: deviation e = precession angle - pi/2; limits +-0.5 rad. -->
   <joint name="housing_4_joint" type="revolute">
     <parent link="platform"/>
@@ -1078,7 +1078,7 @@
     </visual>
   </link>
 
-  <!-- Gyro 6 of the z pair 5-6: precession angle -epsilon (anti-parallelogram, mimic of 5); spin H6 = (0, -sin eps, -cos eps), -y at eps = pi/2 (2.17). -->
+  <!-- Gyro 6 of the z pair 5-6: turns by minus housing 5's deviation (anti-parallelogram, mimic of 5); spin H6 = (0, -sin eps, -cos eps), -y at eps = pi/2 (2.17). -->
   <!-- Joint angle: deviation e = precession angle - pi/2; limits +-0.5 rad. -->
   <joint name="housing_6_joint" type="revolute">
     <parent link="platform"/>
@@ -1169,7 +1169,7 @@
     </visual>
   </link>
 
-  <!-- Pendulum 7: swings about the x axis of Pi, angle theta (positive about +x, in the yz plane); hangs along -z at theta = 0. -->
+  <!-- Pendulum 7: swings about the x axis of Pi, angle theta (positive about +x, in the yz plane); hangs along -z at theta = 0, toward +y for theta > 0. Equilibrium theta = atan2(-f_y, f_z). -->
   <joint name="pendulum_7_joint" type="revolute">
     <parent link="platform"/>
     <child link="pendulum_7"/>
@@ -1201,7 +1201,7 @@
     </visual>
   </link>
 
-  <!-- Pendulum 8: swings about the y axis of Pi, angle psi (positive about +y, in the xz plane); hangs along -z at psi = 0. -->
+  <!-- Pendulum 8: swings about the y axis of Pi, angle psi (positive about +y, in the xz plane); hangs along -z at psi = 0, toward -x for psi > 0. Equilibrium psi = atan2(f_x, f_z). -->
   <joint name="pendulum_8_joint" type="revolute">
     <parent link="platform"/>
     <child link="pendulum_8"/>

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -23,11 +25,15 @@ class ConfigError : public std::runtime_error {
   std::string field_, value_, expected_;
 };
 
+// Shortest text that reads back as the same double.
 inline std::string formatValue(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[40];
+  for (int p = 6; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v || !std::isfinite(v))
+      break;
+  }
+  return buf;
 }
 
 // Validation helpers used by every parameter struct's validate().
@@ -50,6 +56,19 @@ inline void requireRange(const std::string& field, double v, double lo, double h
   if (!(v >= lo && v <= hi))
     throw ConfigError(field, formatValue(v),
                       "must be in [" + formatValue(lo) + ", " + formatValue(hi) + "]");
+}
+
+// Angles are held in radians but named, shown and bounded in degrees, as users write them.
+constexpr double kRadToDeg = 180.0 / M_PI;
+inline void requireAngleFinite(const std::string& field_deg, double rad) {
+  requireFinite(field_deg, rad * kRadToDeg);
+}
+inline void requireAngleRange(const std::string& field_deg, double rad, double lo_deg,
+                              double hi_deg) {
+  requireRange(field_deg, rad * kRadToDeg, lo_deg, hi_deg);
+}
+inline void requireAnglePositive(const std::string& field_deg, double rad) {
+  requirePositive(field_deg, rad * kRadToDeg);
 }
 
 }  // namespace free_azimuth_ins

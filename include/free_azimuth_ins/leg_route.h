@@ -41,7 +41,7 @@ struct LegRouteSpec {
 class LegRoute : public Route {
  public:
   LegRoute(const LegRouteSpec& spec, const EarthModel& earth);  // throws ConfigError
-  VehicleState at(double t) const override;
+  VehicleState at(double t, bool full = true) const override;
   double endTime() const override { return end_time_; }
   std::string describe() const override;
   int pieceCount() const { return static_cast<int>(pieces_.size()); }

@@ -37,7 +37,9 @@ InertialKinematics toInertial(const VehicleState& s, const EarthModel& earth);
 class Route {
  public:
   virtual ~Route() = default;
-  virtual VehicleState at(double t) const = 0;
+  // full = false may leave `heading` unset (NaN): the truth block's quadrature nodes need only
+  // the kinematics and the body rate, and the heading's trigonometry is a large part of a step.
+  virtual VehicleState at(double t, bool full = true) const = 0;
   // Times at which the acceleration has a kink (the jerk jumps), sorted ascending.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
   // Breakpoints strictly inside (t0, t1), written to out (at most max_out); returns the count.

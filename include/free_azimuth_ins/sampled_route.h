@@ -35,7 +35,7 @@ struct SampledRouteSpec {
 class SampledRoute : public Route {
  public:
   SampledRoute(const SampledRouteSpec& spec, const EarthModel& earth);  // throws ConfigError
-  VehicleState at(double t) const override;
+  VehicleState at(double t, bool full = true) const override;
   double endTime() const override;
   std::string describe() const override;
 

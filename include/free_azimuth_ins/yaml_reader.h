@@ -4,6 +4,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -19,6 +20,12 @@ class YamlMap {
  public:
   // `source` names the file in messages; `path` is the key path of this map ("" at the top).
   YamlMap(const YAML::Node& node, std::string source, std::string path);
+  // Where each key path read so far is in the file ("file:line:col"), shared by sub-maps, so
+  // that later validation errors can point at the line of the field they name.
+  using Marks = std::map<std::string, std::string>;
+  std::shared_ptr<Marks> marks() const { return marks_; }
+  // "file:line:col" of the longest recorded key path that prefixes `field`, else the file.
+  std::string locate(const std::string& field) const;
 
   bool has(const std::string& key) const;
   double number(const std::string& key, double fallback);
@@ -32,6 +39,8 @@ class YamlMap {
   // A list of exactly n numbers.
   std::vector<double> numbers(const std::string& key, size_t n, std::vector<double> fallback);
   YamlMap map(const std::string& key);  // required sub-map
+  // A map element of a list read with node(): shares this map's marks.
+  YamlMap child(const YAML::Node& node, const std::string& field_path) const;
   // The raw node of a key (marks it read); for lists the caller walks.
   YAML::Node node(const std::string& key);
   // A number given either directly or as the word `auto` (returns NaN for auto or absent).
@@ -55,6 +64,8 @@ class YamlMap {
   YAML::Node node_;
   std::string source_, path_;
   mutable std::set<std::string> read_;
+  std::shared_ptr<Marks> marks_;
+  void mark(const std::string& key) const;
 };
 
 // Parses YAML text; syntax errors become ConfigError with the line.

@@ -43,12 +43,19 @@ Matrix3d C_PtoE_level(double lat, double lon, double az) {
 }
 
 double azimuthOf(const Vector3d& y_E, const Vector3d& n_E, double lon_hint) {
+  // East = z x n / |z x n|, North = n x East: no trigonometry off the pole.
   const Vector3d n = n_E.normalized();
   const double rho = std::hypot(n.x(), n.y());
-  const double lon = rho > 0.0 ? std::atan2(n.y(), n.x()) : lon_hint;
-  const double lat = std::atan2(n.z(), rho);
-  const Matrix3d G = C_GtoE(lat, lon);
-  return std::atan2(y_E.dot(G.col(0)), y_E.dot(G.col(1)));
+  Vector3d east, north;
+  if (rho > 0.0) {
+    east = Vector3d(-n.y() / rho, n.x() / rho, 0.0);
+    north = Vector3d(-n.z() * n.x() / rho, -n.z() * n.y() / rho, rho);
+  } else {
+    const Matrix3d G = C_GtoE(std::copysign(M_PI / 2, n.z()), lon_hint);
+    east = G.col(0);
+    north = G.col(1);
+  }
+  return std::atan2(y_E.dot(east), y_E.dot(north));
 }
 
 double greatCircleDistance(const Vector3d& n1, const Vector3d& n2, double R) {

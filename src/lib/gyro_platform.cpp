@@ -22,11 +22,12 @@ void StabilisationSpec::validate(const std::string& prefix) const {
 void GyroPlatformSpec::validate(const std::string& prefix) const {
   requirePositive(prefix + ".H", H);
   for (int i = 0; i < 3; ++i) {
-    requireFinite(prefix + ".gyro_drift[" + std::to_string(i) + "]", drift[i]);
-    requireRange(prefix + ".initial_precession_error[" + std::to_string(i) + "]",
-                 initial_precession_error[i], -1.0, 1.0);
+    const std::string idx = "[" + std::to_string(i) + "]";
+    requireAngleRange(prefix + ".drift_deg_h" + idx, drift[i] * 3600.0, -3600.0, 3600.0);
+    requireAngleRange(prefix + ".initial_precession_error_deg" + idx, initial_precession_error[i],
+                      -57.0, 57.0);
   }
-  requireRange(prefix + ".gimbal_lock_warning", gimbal_lock_warning, 0.0, M_PI / 2);
+  requireAngleRange(prefix + ".gimbal_lock_warning_deg", gimbal_lock_warning, 0.0, 90.0);
   stabilisation.validate(prefix + ".stabilisation");
 }
 
@@ -69,9 +70,11 @@ GyroPlatform::Rates GyroPlatform::precessionRates(const Vector3d& e, const Vecto
   const Vector3d omega_BP_P = w - C_PtoB.transpose() * omega_IB_B;
   const Vector3d qdot = gimbalRates(q, omega_BP_P);
   r.friction = Vector3d::Zero();
-  for (int i = 0; i < 3; ++i)
-    r.friction[i] = -(st.viscous_friction * qdot[i] +
-                      st.coulomb_friction * std::tanh(qdot[i] / st.coulomb_rate_scale));
+  if (st.viscous_friction > 0.0 || st.coulomb_friction > 0.0) {
+    for (int i = 0; i < 3; ++i)
+      r.friction[i] = -(st.viscous_friction * qdot[i] +
+                        st.coulomb_friction * std::tanh(qdot[i] / st.coulomb_rate_scale));
+  }
   r.motor = Vector3d::Zero();
   if (st.enabled) {
     // Restoring moments in platform axes (signs from the three balance equations below), put

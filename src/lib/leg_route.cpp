@@ -41,9 +41,9 @@ const char* legTypeName(LegSpec::Type t) {
 }
 
 void LegRouteSpec::validate(const std::string& prefix) const {
-  requireRange(prefix + ".start.lat", lat0, -M_PI / 2, M_PI / 2);
-  requireRange(prefix + ".start.lon", lon0, -2 * M_PI, 2 * M_PI);
-  requireFinite(prefix + ".start.heading", heading0);
+  requireAngleRange(prefix + ".start.lat_deg", lat0, -90.0, 90.0);
+  requireAngleRange(prefix + ".start.lon_deg", lon0, -360.0, 360.0);
+  requireAngleFinite(prefix + ".start.heading_deg", heading0);
   requireRange(prefix + ".start.speed", speed0, 0.0, 20000.0);
   requirePositive(prefix + ".jerk_max", jerk_max);
   if (legs.empty())
@@ -165,7 +165,7 @@ LegRoute::LegRoute(const LegRouteSpec& spec, const EarthModel& earth) : spec_(sp
         if (isSet(l.to_heading)) {
           const Vector3d n = C.col(2);
           if (std::hypot(n.x(), n.y()) < 1e-9)
-            throw ConfigError(f + ".to_heading", formatValue(l.to_heading),
+            throw ConfigError(f + ".to_heading_deg", formatValue(l.to_heading * kRadToDeg),
                               "a heading is undefined at the pole: use heading_change");
           delta = wrapPi(l.to_heading - headingOf(C));
         }
@@ -228,7 +228,7 @@ Matrix3d LegRoute::frameAt(const Piece& p, double tau) const {
   return magnusStep(p, p.checkpoints[k], k * kCheckpointDt, tau, R);
 }
 
-VehicleState LegRoute::at(double t) const {
+VehicleState LegRoute::at(double t, bool full) const {
   auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
   const size_t idx = it == starts_.begin() ? 0 : static_cast<size_t>(it - starts_.begin()) - 1;
   const Piece& p = pieces_[idx];
@@ -245,7 +245,7 @@ VehicleState LegRoute::at(double t) const {
   s.a_E = a * C.col(0) - (v * v / earth_.R) * C.col(2) - v * r * C.col(1);
   s.speed = v;
   s.heading_rate = r;
-  s.heading = headingOf(C);
+  s.heading = full ? headingOf(C) : std::numeric_limits<double>::quiet_NaN();
   Matrix3d C_BtoF;
   Vector3d omega_FB_B;
   spec_.sway.evaluate(t, &C_BtoF, &omega_FB_B);

@@ -37,10 +37,10 @@ const char* navStatusName(NavStatus s) {
 void NavigationSpec::validate(const std::string& prefix) const {
   requirePositive(prefix + ".H", H);
   earth.validate(prefix + ".earth");
-  requireRange(prefix + ".lat0", lat0, -M_PI / 2, M_PI / 2);
-  requireFinite(prefix + ".lon0", lon0);
-  requireFinite(prefix + ".az0", az0);
-  requireRange(prefix + ".pole_cap", pole_cap, 0.0, M_PI / 4);
+  requireAngleRange(prefix + ".lat0_deg", lat0, -90.0, 90.0);
+  requireAngleFinite(prefix + ".lon0_deg", lon0);
+  requireAngleFinite(prefix + ".az0_deg", az0);
+  requireAngleRange(prefix + ".pole_cap_deg", pole_cap, 0.0, 45.0);
   if (substeps < 1 || substeps > 1000)
     throw ConfigError(prefix + ".substeps", std::to_string(substeps), "must be in [1, 1000]");
 }

@@ -11,8 +11,8 @@ void PendulumSpec::validate(const std::string& prefix) const {
   requirePositive(prefix + ".g", g);
   requirePositive(prefix + ".period", period);
   requireRange(prefix + ".damping", damping, 0.0, 10.0);
-  requireRange(prefix + ".bias_theta", bias_theta, -0.1, 0.1);
-  requireRange(prefix + ".bias_psi", bias_psi, -0.1, 0.1);
+  requireAngleRange(prefix + ".bias_deg[0]", bias_theta, -5.7, 5.7);
+  requireAngleRange(prefix + ".bias_deg[1]", bias_psi, -5.7, 5.7);
 }
 
 const char* pendulumModelName(PendulumSpec::Model m) {

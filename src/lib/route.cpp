@@ -30,12 +30,12 @@ int Route::breakpointsIn(double t0, double t1, double* out, int max_out) const {
 }
 
 void SwaySpec::validate(const std::string& prefix) const {
-  requireRange(prefix + ".roll_amplitude", roll_amplitude, 0.0, M_PI / 4);
+  requireAngleRange(prefix + ".roll_amplitude_deg", roll_amplitude, 0.0, 45.0);
   requirePositive(prefix + ".roll_period", roll_period);
-  requireFinite(prefix + ".roll_phase", roll_phase);
-  requireRange(prefix + ".pitch_amplitude", pitch_amplitude, 0.0, M_PI / 4);
+  requireAngleFinite(prefix + ".roll_phase_deg", roll_phase);
+  requireAngleRange(prefix + ".pitch_amplitude_deg", pitch_amplitude, 0.0, 45.0);
   requirePositive(prefix + ".pitch_period", pitch_period);
-  requireFinite(prefix + ".pitch_phase", pitch_phase);
+  requireAngleFinite(prefix + ".pitch_phase_deg", pitch_phase);
 }
 
 void SwaySpec::evaluate(double t, Matrix3d* C_BtoF, Vector3d* omega_FB_B) const {

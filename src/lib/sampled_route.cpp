@@ -111,14 +111,15 @@ void SampledRouteSpec::validate() const {
     const RouteSample& s = samples[i];
     const std::string f = source + "[" + std::to_string(i) + "]";
     requireFinite(f + ".t", s.t);
-    requireRange(f + ".lat", s.lat, -M_PI / 2, M_PI / 2);
-    requireFinite(f + ".lon", s.lon);
+    requireAngleRange(f + ".lat_deg", s.lat, -90.0, 90.0);
+    requireAngleFinite(f + ".lon_deg", s.lon);
     if (std::isnan(s.heading) == with_heading)
-      throw ConfigError(f + ".heading", with_heading ? "absent" : formatValue(s.heading),
+      throw ConfigError(f + ".heading_deg",
+                        with_heading ? "absent" : formatValue(s.heading * kRadToDeg),
                         source + "[0] " + (with_heading ? "has a heading" : "has none") +
                             ": give a heading for every sample or for none");
     if (with_heading)
-      requireFinite(f + ".heading", s.heading);
+      requireAngleFinite(f + ".heading_deg", s.heading);
     if (i == 0)
       continue;
     const double prev = samples[i - 1].t;
@@ -313,7 +314,7 @@ SampledRoute::Track SampledRoute::extrapolate(const Track& end, double t) const 
   return k;
 }
 
-VehicleState SampledRoute::at(double t) const {
+VehicleState SampledRoute::at(double t, bool /*full*/) const {
   const Track k = t < t_.front()  ? extrapolate(first_, t)
                   : t > t_.back() ? extrapolate(last_, t)
                                   : trackAt(t);

@@ -45,15 +45,15 @@ void Scenario::validate() const {
     route.legs.validate("route");
   else
     route.samples.validate();
-  requireRange("initial.platform_azimuth", initial.platform_azimuth, -4 * M_PI, 4 * M_PI);
-  requireRange("initial.tilt[0]", initial.tilt_x, -0.1, 0.1);
-  requireRange("initial.tilt[1]", initial.tilt_y, -0.1, 0.1);
-  requireRange("initial.azimuth_error", initial.azimuth_error, -M_PI, M_PI);
-  requireRange("initial.position_error[0]", initial.position_error_east, -1e6, 1e6);
-  requireRange("initial.position_error[1]", initial.position_error_north, -1e6, 1e6);
+  requireAngleRange("initial.platform_azimuth_deg", initial.platform_azimuth, -720.0, 720.0);
+  requireAngleRange("initial.tilt_deg[0]", initial.tilt_x, -5.7, 5.7);
+  requireAngleRange("initial.tilt_deg[1]", initial.tilt_y, -5.7, 5.7);
+  requireAngleRange("initial.azimuth_error_deg", initial.azimuth_error, -180.0, 180.0);
+  requireRange("initial.position_error_m[0]", initial.position_error_east, -1e6, 1e6);
+  requireRange("initial.position_error_m[1]", initial.position_error_north, -1e6, 1e6);
   requireRange("initial.velocity_error[0]", initial.velocity_error_east, -1e3, 1e3);
   requireRange("initial.velocity_error[1]", initial.velocity_error_north, -1e3, 1e3);
-  requireRange("navigation.pole_cap", nav_pole_cap, 0.0, M_PI / 4);
+  requireAngleRange("navigation.pole_cap_deg", nav_pole_cap, 0.0, 45.0);
   if (nav_substeps < 1 || nav_substeps > 1000)
     throw ConfigError("navigation.substeps", std::to_string(nav_substeps), "must be in [1, 1000]");
 }

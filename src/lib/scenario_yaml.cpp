@@ -70,14 +70,14 @@ void readRoute(YamlMap& r, Scenario& sc) {
     if (!legs.IsDefined() || !legs.IsSequence())
       r.fail("legs", legs.IsDefined() ? "not a list" : "(missing)", "must be a list of legs");
     for (size_t i = 0; i < legs.size(); ++i) {
-      YamlMap lm(legs[i], r.source(), r.field("legs[" + std::to_string(i) + "]"));
+      YamlMap lm = r.child(legs[i], r.field("legs[" + std::to_string(i) + "]"));
       L.legs.push_back(readLeg(lm));
     }
     L.sway = sway;
   } else {
     sc.route.kind = RouteConfig::Kind::kSamples;
     SampledRouteSpec& S = sc.route.samples;
-    S.source = r.source() + ": " + r.field("samples");
+    S.source = r.field("samples");
     S.smoothing_time = r.number("smoothing_time", 0.0);
     S.min_speed_for_heading = r.number("min_speed_for_heading", S.min_speed_for_heading);
     const YAML::Node list = r.node("samples");
@@ -240,7 +240,7 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
   try {
     sc.validate();
   } catch (const ConfigError& e) {
-    throw ConfigError(source + ": " + e.field(), e.value(), e.expected());
+    throw ConfigError(top.locate(e.field()) + ": " + e.field(), e.value(), e.expected());
   }
   return sc;
 }

@@ -28,7 +28,7 @@ TruthStep VehicleMotion::output(int64_t step) const {
   Vector3d cache_f[36], cache_w[36], cache_n[36];
   int calls = 0;
   auto eval = [&](double t) {
-    const InertialKinematics k = toInertial(route_->at(t), earth_);
+    const InertialKinematics k = toInertial(route_->at(t, false), earth_);
     cache_f[calls] = k.f_I;
     cache_w[calls] = k.omega_IB_B;
     cache_n[calls] = k.n_I;

@@ -43,10 +43,39 @@ YAML::Node loadYamlFile(const std::string& path) {
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string source, std::string path)
-    : node_(node), source_(std::move(source)), path_(std::move(path)) {
+    : node_(node),
+      source_(std::move(source)),
+      path_(std::move(path)),
+      marks_(std::make_shared<Marks>()) {
   if (!node_.IsMap())
     throw ConfigError(where(node_) + ": " + (path_.empty() ? std::string("(top level)") : path_),
                       describe(node_), "must be a map of keys");
+}
+
+void YamlMap::mark(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  (*marks_)[field(key)] = where(n.IsDefined() ? n : node_);
+}
+
+std::string YamlMap::locate(const std::string& f) const {
+  std::string best = source_;
+  size_t best_len = 0;
+  for (const auto& kv : *marks_) {
+    const std::string& k = kv.first;
+    if (k.size() > best_len && f.compare(0, k.size(), k) == 0 &&
+        (f.size() == k.size() || f[k.size()] == '.' || f[k.size()] == '[')) {
+      best = kv.second;
+      best_len = k.size();
+    }
+  }
+  return best;
+}
+
+YamlMap YamlMap::child(const YAML::Node& node, const std::string& field_path) const {
+  YamlMap m(node, source_, field_path);
+  m.marks_ = marks_;
+  (*marks_)[field_path] = where(node);
+  return m;
 }
 
 std::string YamlMap::where(const YAML::Node& n) const {
@@ -69,6 +98,7 @@ bool YamlMap::has(const std::string& key) const {
 
 YAML::Node YamlMap::node(const std::string& key) {
   read_.insert(key);
+  mark(key);
   return node_[key];
 }
 
@@ -76,6 +106,11 @@ double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar())
     fail(key, describe(n), "must be a number");
   const std::string& s = n.Scalar();
+  // YAML's own spellings of the special values: caught as non-finite, not as "text".
+  static const std::set<std::string> special = {".nan", ".NaN",  ".NAN",  ".inf",  ".Inf",
+                                                ".INF", "-.inf", "-.Inf", "-.INF", "+.inf"};
+  if (special.count(s))
+    fail(key, "'" + s + "'", "must be a finite number");
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end == s.c_str() || *end != '\0')
@@ -87,11 +122,13 @@ double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
 
 double YamlMap::number(const std::string& key, double fallback) {
   read_.insert(key);
+  mark(key);
   return has(key) ? toNumber(node_[key], key) : fallback;
 }
 
 double YamlMap::number(const std::string& key) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     fail(key, "(missing)", "is required");
   return toNumber(node_[key], key);
@@ -99,6 +136,7 @@ double YamlMap::number(const std::string& key) {
 
 double YamlMap::numberOrAuto(const std::string& key) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     return std::numeric_limits<double>::quiet_NaN();
   const YAML::Node n = node_[key];
@@ -116,6 +154,7 @@ long YamlMap::integer(const std::string& key, long fallback) {
 
 bool YamlMap::boolean(const std::string& key, bool fallback) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     return fallback;
   const YAML::Node n = node_[key];
@@ -131,6 +170,7 @@ bool YamlMap::boolean(const std::string& key, bool fallback) {
 
 std::string YamlMap::text(const std::string& key, const std::string& fallback) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     return fallback;
   const YAML::Node n = node_[key];
@@ -154,6 +194,7 @@ std::string YamlMap::choice(const std::string& key, std::initializer_list<const 
 std::vector<double> YamlMap::numbers(const std::string& key, size_t n,
                                      std::vector<double> fallback) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     return fallback;
   const YAML::Node l = node_[key];
@@ -167,9 +208,10 @@ std::vector<double> YamlMap::numbers(const std::string& key, size_t n,
 
 YamlMap YamlMap::map(const std::string& key) {
   read_.insert(key);
+  mark(key);
   if (!has(key))
     fail(key, "(missing)", "is required");
-  return YamlMap(node_[key], source_, field(key));
+  return child(node_[key], field(key));
 }
 
 void YamlMap::finish() const {

@@ -1,0 +1,93 @@
+# Every key of a scenario file, with its unit, default and accepted range. This file is itself
+# a valid scenario (the ship of ship_45N_turns.yaml, shortened); a test loads it.
+# Angles are in degrees in these files (keys end in _deg, _deg_s, _deg_h); everything inside the
+# programs is SI and radians. Unknown keys are errors, not ignored.
+
+name: reference            # text: names the run in summary.yaml and messages
+description: Every key     # text, optional
+duration: 600              # s, > 0, a whole number of loop steps
+loop_rate: 100             # Hz, [0.001, 1e5]: the blocks exchange their outputs once per step
+output_interval: 10        # s, >= one loop step: rows of results.csv (and recorded samples)
+exchange_order: 3          # 3 (default): step polynomials; 1: first-order hold; 0: zero-order
+                           #   hold of every signal handed on (for studying the loop's error)
+exchange_moments_only: false  # true: apply exchange_order 0/1 to the correction moments only
+
+earth:
+  R: 6371000.0             # m, > 0: radius of the sphere S
+  U: 7.292115e-5           # rad/s: spin rate (0 for the seed's non-rotating sphere)
+  j: 9.81                  # m/s^2, > 0: gravitational attraction on S (radial)
+
+scheme:
+  g: auto                  # m/s^2, > 0, or auto (= earth.j): the constant of (2.27), (2.33),
+                           #   (2.48); chapter 3 tunes it to j - v^2/R
+  H: 1.0                   # N m s, > 0: angular momentum of each gyro pair (H = 2 H^(1,2))
+  k: auto                  # N m/(rad s), > 0, or auto: integrator gain; auto is the tuning
+                           #   (2.48) k = H g / R; any other value mis-tunes the scheme
+  pendulum:
+    model: small_angle     # small_angle: (2.33) theta = -f_y/g, psi = f_x/g (the ideal scheme)
+                           # exact: theta = atan2(-f_y, f_z), psi = atan2(f_x, f_z)
+    dynamics: equilibrium  # equilibrium: the pendulums sit at equilibrium (the seed)
+                           # second_order: damped pendulums about that equilibrium
+    period: 1.0            # s, > 0: natural period (second_order only)
+    damping: 0.7           # [0, 10]: damping ratio (second_order only)
+    bias_deg: [0.0, 0.0]   # deg, |.| <= 5.7: pick-off errors of pendulums 7 and 8
+  gyro:
+    drift_deg_h: [0.0, 0.0, 0.0]  # deg/h: platform drift about x, y, z (gyro drift; z breaks
+                                  #   "free in azimuth")
+    initial_precession_error_deg: [0.0, 0.0, 0.0]  # deg, |.| <= 57: delta, gamma, epsilon - 90
+    gimbal_lock_warning_deg: 10.0  # deg, [0, 90]: warn when the middle gimbal is this near 90
+    stabilisation:         # power stabilisation: gimbal motors driven from the pick-offs
+      enabled: true        # true / false (false: gyroscopic stabilisation only)
+      kp: 10.0             # N m/rad, > 0: motor torque per radian of pick-off angle
+      ki: 25.0             # N m/(rad s), >= 0: integral gain (kp^2/(4H): critically damped)
+      torque_limit: 2.0    # N m, > 0: per motor
+      viscous_friction: 0.0   # N m s/rad, >= 0: gimbal bearings
+      coulomb_friction: 0.0   # N m, >= 0: gimbal bearings
+      coulomb_rate_scale: 1.0e-3  # rad/s, > 0: friction = coulomb * tanh(rate / scale)
+  integrators:
+    gain_error_12: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 9
+    gain_error_34: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 10
+
+route:
+  type: legs               # legs | samples
+  # --- type: legs ---
+  start:
+    lat_deg: 45.0          # deg, [-90, 90]
+    lon_deg: 10.0          # deg
+    heading_deg: 30.0      # deg, from North toward East; default 0
+    speed: 10.0            # m/s, [0, 20000]; default 0
+  jerk_max: 0.05           # m/s^3, > 0: limit on the rate of change of acceleration
+  legs:                    # non-empty list, run in order; after the last leg the vehicle
+                           #   keeps its speed on a great circle
+    - {type: great_circle, duration: 120}    # s, or distance: m (not both)
+    - {type: turn, heading_change_deg: 90, rate_deg_s: 0.5}  # or to_heading_deg; rate > 0
+    - {type: speed_change, to_speed: 6, acceleration: 0.05}  # m/s, m/s^2 > 0
+    - {type: hold, duration: 60}             # s: keep speed and heading
+  sway:                    # optional roll and pitch of the body about the track
+    roll_amplitude_deg: 3.0   # deg, [0, 45]
+    roll_period: 11.0         # s, > 0
+    roll_phase_deg: 0.0       # deg
+    pitch_amplitude_deg: 1.0  # deg, [0, 45]
+    pitch_period: 7.0         # s, > 0
+    pitch_phase_deg: 0.0      # deg
+  # --- type: samples (instead of start/jerk_max/legs) ---
+  # samples:               # [t (s), lat_deg, lon_deg] or with heading_deg; t strictly rising
+  #   - [0, 45.0, 10.0]
+  #   - [60, 45.001, 10.002]
+  # smoothing_time: 20     # s, >= 0: smoothing-spline bandwidth; 0 interpolates
+  # min_speed_for_heading: 0.5  # m/s, > 0: below it the heading is held or interpolated
+
+initial:
+  platform_azimuth_deg: 0.0   # deg: true azimuth of the platform's y axis at t = 0
+  tilt_deg: [0.0, 0.0]        # deg, |.| <= 5.7: true platform tilt about its own x, y axes
+  azimuth_error_deg: 0.0      # deg, [-180, 180]: believed minus true azimuth (alignment error)
+  position_error_m: [0.0, 0.0]  # m (east, north): believed minus true start position
+  velocity_error: [0.0, 0.0]  # m/s (east, north): error of the velocity used for N3, N4
+  moments: general            # general: (2.61) from the believed velocity; at_rest: (2.62);
+                              #   none: N3 = N4 = 0
+
+navigation:
+  form: direction_cosine      # direction_cosine (singularity-free) | seed ((2.56), reports the
+                              #   poles) | known_course ((2.57), (2.60) with the true azimuth)
+  pole_cap_deg: 0.1           # deg, [0, 45]: the seed form is invalid this near a pole
+  substeps: 1                 # [1, 1000]: RK4 substeps per loop step of the seed form

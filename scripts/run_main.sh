@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The main job: set up (packages, build), then run the default scenario headless and write its
+# results. Usage: scripts/run_main.sh [scenario.yaml] [output dir]
+#   default: config/scenarios/ship_45N_turns.yaml into out/ship_45N_turns/
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scenario="${1:-config/scenarios/ship_45N_turns.yaml}"
+name="$(basename "$scenario" .yaml)"
+out="${2:-out/$name}"
+# shellcheck disable=SC1091
+source build/devel/setup.bash
+build/devel/lib/free_azimuth_ins/simulate "$scenario" --output "$out"
+echo "main job: results in $out (results.csv, summary.yaml)"
