@@ -5,8 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+# The ROS environment scripts read unset variables: not under set -u.
+set +u
 # shellcheck disable=SC1091
 source build/devel/setup.bash
+set -u
 rm -rf build/test_results
 make -C build -j"$(nproc)" --no-print-directory tests > build_tests.log 2>&1 \
   || { tail -50 build_tests.log; echo "run_tests: building the tests failed" >&2; exit 1; }
