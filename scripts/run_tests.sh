@@ -15,7 +15,7 @@ make -C build -j"$(nproc)" --no-print-directory tests > build_tests.log 2>&1 \
   || { tail -50 build_tests.log; echo "run_tests: building the tests failed" >&2; exit 1; }
 # run_tests keeps going past failures; catkin_test_results below decides.
 make -C build --no-print-directory run_tests 2>&1 | tee test.log | grep -E '^\[ *(OK|FAILED|PASSED) |^(Ran|OK|FAILED)|passed|failed|Summary' || true
-results=$(catkin_test_results build/test_results 2>&1 | tail -1)
+results=$(catkin_test_results build/test_results 2>&1 | tail -1 || true)
 echo "$results"
 # "Summary: 120 tests, 0 errors, 0 failures, 0 skipped"
 total=$(echo "$results" | sed -n 's/.*Summary: \([0-9]*\) tests.*/\1/p')

@@ -132,7 +132,7 @@ TEST(LegRoute, BadInputIsRejectedWithTheField) {
   expectError(s, "route.legs");
   s = ok;
   s.lat0 = 2.0;
-  expectError(s, "route.start.lat");
+  expectError(s, "route.start.lat_deg");
   s = ok;
   s.jerk_max = -1;
   expectError(s, "route.jerk_max");
@@ -141,7 +141,7 @@ TEST(LegRoute, BadInputIsRejectedWithTheField) {
   expectError(s, "route.legs[0]");
   s = ok;
   s.legs.push_back(turn(90, -1));
-  expectError(s, "route.legs[1].rate");
+  expectError(s, "route.legs[1].rate_deg_s");
   s = ok;
   s.legs.push_back(speedChange(10, 0));
   expectError(s, "route.legs[1].acceleration");

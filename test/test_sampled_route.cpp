@@ -112,7 +112,7 @@ TEST(SampledRoute, InterpolationPassesThroughSamples) {
 
 TEST(SampledRoute, ReproducesLegRoute) {
   const LegRoute legs = turnRoute();
-  const double T = std::floor(legs.breakpoints().back());  // its endTime() is inf
+  const double T = std::floor(legs.endTime());
   const SampledRoute route(samplesOf(legs, 0.0, T, 1.0, false), kEarth);
   double ep = 0, ev = 0, ea = 0, ea_far = 0, ev_far = 0;
   for (double t = 0.5; t < T; t += 1.0) {
@@ -341,18 +341,18 @@ TEST(SampledRoute, RejectsBadInput) {
   expectError(s, "route.samples[17].t", "(out of order)");
   s = good;
   s.samples[5].lat = std::nan("");
-  expectError(s, "route.samples[5].lat", "nan");
+  expectError(s, "route.samples[5].lat_deg", "nan");
   s = good;
   s.samples[5].lat = 91 * kDeg;
-  expectError(s, "route.samples[5].lat", formatValue(91 * kDeg));
+  expectError(s, "route.samples[5].lat_deg", "91 is invalid");
   s = good;
   s.samples[8].heading = 0.3;
-  expectError(s, "route.samples[8].heading", formatValue(0.3));
+  expectError(s, "route.samples[8].heading_deg", formatValue(0.3 * kRadToDeg));
   s = good;
   for (auto& x : s.samples)
     x.heading = 1.0;
   s.samples[9].heading = std::nan("");
-  expectError(s, "route.samples[9].heading", "absent");
+  expectError(s, "route.samples[9].heading_deg", "absent");
   s = good;
   s.smoothing_time = -1.0;
   expectError(s, "route.smoothing_time", "-1");
@@ -362,12 +362,12 @@ TEST(SampledRoute, RejectsBadInput) {
   s = good;
   s.source = "track.csv";
   s.samples[2].lon = INFINITY;
-  expectError(s, "track.csv[2].lon", "inf");
+  expectError(s, "track.csv[2].lon_deg", "inf");
 }
 
 TEST(SampledRoute, SlowPartsHoldTheHeading) {
   const LegRoute legs = stopRoute();
-  const double T = std::floor(legs.breakpoints().back());  // its endTime() is inf
+  const double T = std::floor(legs.endTime());
   const SampledRoute route(samplesOf(legs, 0.0, T, 1.0, false), kEarth);
   const SampledRoute with_headings(samplesOf(legs, 0.0, T, 1.0, true), kEarth);
   bool finite = true;

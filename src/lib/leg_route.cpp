@@ -65,13 +65,13 @@ void LegRouteSpec::validate(const std::string& prefix) const {
         break;
       case LegSpec::Type::kTurn:
         if (isSet(l.heading_change) == isSet(l.to_heading))
-          throw ConfigError(f, "turn", "give exactly one of heading_change or to_heading");
+          throw ConfigError(f, "turn", "give exactly one of heading_change_deg or to_heading_deg");
         if (isSet(l.heading_change))
-          requireFinite(f + ".heading_change", l.heading_change);
+          requireAngleFinite(f + ".heading_change_deg", l.heading_change);
         if (isSet(l.to_heading))
-          requireFinite(f + ".to_heading", l.to_heading);
-        requirePositive(f + ".rate", l.rate);
-        requireRange(f + ".rate", l.rate, 0.0, 1.0);
+          requireAngleFinite(f + ".to_heading_deg", l.to_heading);
+        requireAnglePositive(f + ".rate_deg_s", l.rate);
+        requireAngleRange(f + ".rate_deg_s", l.rate, 0.0, 57.0);
         break;
       case LegSpec::Type::kSpeedChange:
         requireRange(f + ".to_speed", l.to_speed, 0.0, 20000.0);
