@@ -13,19 +13,7 @@ set -u
 rm -rf build/test_results
 make -C build -j"$(nproc)" --no-print-directory tests > build_tests.log 2>&1 \
   || { tail -50 build_tests.log; echo "run_tests: building the tests failed" >&2; exit 1; }
-# run_tests keeps going past failures; catkin_test_results below decides.
+# run_tests keeps going past failures; the JUnit results decide (catkin_test_results would
+# count every gtest twice).
 make -C build --no-print-directory run_tests 2>&1 | tee test.log | grep -E '^\[ *(OK|FAILED|PASSED) |^(Ran|OK|FAILED)|passed|failed|Summary' || true
-results=$(catkin_test_results build/test_results 2>&1 | tail -1 || true)
-echo "$results"
-# "Summary: 120 tests, 0 errors, 0 failures, 0 skipped"
-total=$(echo "$results" | sed -n 's/.*Summary: \([0-9]*\) tests.*/\1/p')
-errors=$(echo "$results" | sed -n 's/.* \([0-9]*\) errors.*/\1/p')
-failures=$(echo "$results" | sed -n 's/.* \([0-9]*\) failures.*/\1/p')
-skipped=$(echo "$results" | sed -n 's/.* \([0-9]*\) skipped.*/\1/p')
-if [ -z "$total" ]; then
-  echo "0 passed, 1 failed (no test results found)"
-  exit 1
-fi
-failed=$((errors + failures))
-echo "$((total - failed - skipped)) passed, $failed failed"
-[ "$failed" -eq 0 ] && [ "$total" -gt 0 ]
+exec scripts/summarize_test_results.py build/test_results
