@@ -8,13 +8,29 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED)
+set(FAI_ROS_DEPS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs visualization_msgs
+  diagnostic_msgs rosgraph_msgs tf2 tf2_ros tf2_msgs)
+find_package(catkin REQUIRED COMPONENTS ${FAI_ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+
+add_message_files(FILES
+  StepPolynomial.msg
+  VehicleTruth.msg
+  PlatformState.msg
+  PendulumAngles.msg
+  CorrectionMoments.msg
+  NavigationSolution.msg
+  PlatformCourse.msg
+  NavigationErrors.msg
+  LoopProgress.msg
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES free_azimuth_ins_core free_azimuth_ins_config
+  CATKIN_DEPENDS ${FAI_ROS_DEPS} message_runtime
   DEPENDS EIGEN3
 )
 
@@ -33,6 +49,7 @@ add_library(free_azimuth_ins_core
   src/lib/navigation_computer.cpp
   src/lib/error_monitor.cpp
   src/lib/sampled_route.cpp
+  src/lib/track_file.cpp
   src/lib/scenario.cpp
   src/lib/closed_loop.cpp
   src/lib/reference_model.cpp
@@ -53,8 +70,33 @@ add_library(free_azimuth_ins_config
 target_link_libraries(free_azimuth_ins_config PUBLIC free_azimuth_ins_core yaml-cpp)
 set_target_properties(free_azimuth_ins_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(simulate src/tools/simulate_main.cpp)
-target_link_libraries(simulate free_azimuth_ins_config)
+add_executable(simulate_library src/tools/simulate_main.cpp)
+target_link_libraries(simulate_library free_azimuth_ins_config)
+
+# ---------------------------------------------------------------------------------------------
+# The ROS node suite: one thin node per block, and the same classes composed in one process.
+add_library(free_azimuth_ins_ros
+  src/ros/messages.cpp
+  src/ros/ros_params.cpp
+  src/ros/suite_node.cpp
+  src/ros/vehicle_motion_node.cpp
+  src/ros/gyro_platform_node.cpp
+  src/ros/pendulum_sensors_node.cpp
+  src/ros/correction_integrators_node.cpp
+  src/ros/navigation_computer_node.cpp
+  src/ros/nav_error_monitor_node.cpp
+)
+target_include_directories(free_azimuth_ins_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(free_azimuth_ins_ros PUBLIC free_azimuth_ins_config ${catkin_LIBRARIES})
+add_dependencies(free_azimuth_ins_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+foreach(n vehicle_motion gyro_platform pendulum_sensors correction_integrators
+          navigation_computer nav_error_monitor)
+  add_executable(${n} src/nodes/${n}_main.cpp)
+  target_link_libraries(${n} free_azimuth_ins_ros)
+endforeach()
+add_executable(composed_suite src/nodes/composed_main.cpp)
+target_link_libraries(composed_suite free_azimuth_ins_ros)
 
 # ---------------------------------------------------------------------------------------------
 # Benchmarks (print figures; not part of the test run).
@@ -79,6 +121,7 @@ if(CATKIN_ENABLE_TESTING)
     test_perturbation_model
     test_frequency_fit
     test_scenario_yaml
+    test_track_file
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
   foreach(t test_urdf test_report)

@@ -24,8 +24,8 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
-  <depend>rosbag</depend>
-  <depend>urdf</depend>
+  <exec_depend>rosbag</exec_depend>
+  <depend>liburdfdom-dev</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 

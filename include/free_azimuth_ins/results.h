@@ -23,9 +23,10 @@ struct ResultRow {
 };
 ResultRow makeRow(const LoopSample& s);
 
-// Running figures over every step (not only the rows written).
+// Running figures over the output samples (the rows of results.csv): the batch run and the
+// ROS monitor see exactly these, so their summaries agree.
 struct RunStats {
-  int64_t steps = 0;
+  int64_t samples = 0;
   double t_end = 0.0;
   double max_pos_error = 0.0, final_pos_error = 0.0, max_pos_error_t = 0.0;
   double max_tilt = 0.0, final_tilt = 0.0;
@@ -51,6 +52,7 @@ class ResultsCsv {
 
 struct SummaryInfo {
   std::string scenario, mode;
+  int64_t loop_steps = 0;  // loop steps run (0..N: N + 1 for a whole scenario)
   double duration = 0.0, loop_rate = 0.0;
   double wall_time = 0.0;
   bool interrupted = false;

@@ -30,6 +30,16 @@ struct GaussLegendre4 {
       0.5 * 0.3478548451374538};
 };
 
+// Four-point Gauss-Lobatto rule on [0, 1]: exact for polynomials of degree <= 5, with nodes at
+// both ends, so a step's last node is the next step's first (the truth is sampled 3 times a
+// step instead of 4 + 1).
+struct GaussLobatto4 {
+  static constexpr int kNodes = 4;
+  static constexpr std::array<double, 4> node = {0.0, 0.5 - 0.5 / 2.23606797749978969641,
+                                                 0.5 + 0.5 / 2.23606797749978969641, 1.0};
+  static constexpr std::array<double, 4> weight = {1.0 / 12.0, 5.0 / 12.0, 5.0 / 12.0, 1.0 / 12.0};
+};
+
 // Three-point Gauss-Legendre rule on [0, 1]: exact for polynomials of degree <= 5.
 struct GaussLegendre3 {
   static constexpr std::array<double, 3> node = {0.5 - 0.5 * 0.7745966692414834, 0.5,
@@ -144,7 +154,10 @@ void accumulateLegendreMoments(double s, const Eigen::Matrix<double, Dim, 1>& we
 
 // L2 projection onto cubics over [t0, t0 + h] of f(t), integrated piecewise between the given
 // breakpoints (sorted, strictly inside the step) so that kinks of f do not spoil the moments.
-template <int Dim, class F>
+// Rule: GaussLegendre4 (default) or GaussLobatto4. With breakpoints each piece gets the rule;
+// f must then be continuous at the breakpoints (only its derivative may jump), since a Lobatto
+// node sits on each of them.
+template <int Dim, class Rule = GaussLegendre4, class F>
 StepPoly<Dim> projectCubic(double t0, double h, const double* breakpoints, int n_breakpoints,
                            F&& f) {
   using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -154,10 +167,10 @@ StepPoly<Dim> projectCubic(double t0, double h, const double* breakpoints, int n
     const double b = piece < n_breakpoints ? (breakpoints[piece] - t0) / h : 1.0;
     const double w = b - a;
     if (w > 0.0) {
-      for (int i = 0; i < GaussLegendre4::kNodes; ++i) {
-        const double s = a + w * GaussLegendre4::node[i];
+      for (int i = 0; i < Rule::kNodes; ++i) {
+        const double s = a + w * Rule::node[i];
         const Vec fs = f(t0 + s * h);
-        accumulateLegendreMoments<Dim>(s, Vec(fs * (w * GaussLegendre4::weight[i])), m);
+        accumulateLegendreMoments<Dim>(s, Vec(fs * (w * Rule::weight[i])), m);
       }
     }
     a = b;

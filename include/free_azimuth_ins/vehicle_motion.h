@@ -1,6 +1,7 @@
 // The truth block: samples a Route for the loop. At each step it hands on the state at t_k and
 // the L2 projections over the step of the specific force, the body rate and the Up vector,
-// integrated piecewise between the route's breakpoints (see step_poly.h).
+// integrated piecewise between the route's breakpoints with 4-point Gauss-Lobatto rules (see
+// step_poly.h): the step's end node is the next step's state at t_k, kept for it.
 #pragma once
 
 #include <memory>
@@ -13,7 +14,7 @@ namespace free_azimuth_ins {
 class VehicleMotion {
  public:
   VehicleMotion(std::shared_ptr<const Route> route, const EarthModel& earth, double loop_step);
-  TruthStep output(int64_t step) const;
+  TruthStep output(int64_t step) const;  // any step; fastest in increasing order
   double time(int64_t step) const { return step * h_; }
   const Route& route() const { return *route_; }
   const EarthModel& earth() const { return earth_; }
@@ -22,6 +23,10 @@ class VehicleMotion {
   std::shared_ptr<const Route> route_;
   EarthModel earth_;
   double h_;
+  // The full state at the end of the last step sampled (valid when end_step_ >= 0).
+  mutable int64_t end_step_ = -1;
+  mutable VehicleState end_state_;
+  mutable InertialKinematics end_inertial_;
 };
 
 }  // namespace free_azimuth_ins

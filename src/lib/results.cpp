@@ -35,7 +35,7 @@ ResultRow makeRow(const LoopSample& s) {
 }
 
 void RunStats::add(const NavErrors& e, const NavSolution& nav, const PlatformStep& p) {
-  ++steps;
+  ++samples;
   t_end = e.t;
   if (e.position_error > max_pos_error) {
     max_pos_error = e.position_error;
@@ -101,21 +101,23 @@ void writeSummary(const std::string& path, const SummaryInfo& info, const RunSta
   std::fprintf(f, "duration_s: %.17g\n", info.duration);
   std::fprintf(f, "simulated_s: %.17g\n", sim);
   std::fprintf(f, "loop_rate_hz: %.17g\n", info.loop_rate);
-  std::fprintf(f, "steps: %lld\n", static_cast<long long>(s.steps));
+  std::fprintf(f, "steps: %lld\n", static_cast<long long>(info.loop_steps));
+  std::fprintf(f, "samples: %lld\n", static_cast<long long>(s.samples));
   std::fprintf(f, "max_position_error_m: %.17g\n", s.max_pos_error);
   std::fprintf(f, "max_position_error_at_s: %.17g\n", s.max_pos_error_t);
   std::fprintf(f, "final_position_error_m: %.17g\n", s.final_pos_error);
   std::fprintf(f, "max_tilt_rad: %.17g\n", s.max_tilt);
   std::fprintf(f, "final_tilt_rad: %.17g\n", s.final_tilt);
   std::fprintf(f, "max_azimuth_error_rad: %.17g\n", s.max_azimuth_error);
-  std::fprintf(f, "nav_invalid_steps: %lld\n", static_cast<long long>(s.nav_invalid_steps));
-  std::fprintf(f, "gimbal_lock_warning_steps: %lld\n",
+  std::fprintf(f, "nav_invalid_samples: %lld\n", static_cast<long long>(s.nav_invalid_steps));
+  std::fprintf(f, "gimbal_lock_warning_samples: %lld\n",
                static_cast<long long>(s.gimbal_lock_warning_steps));
-  std::fprintf(f, "motor_saturated_steps: %lld\n", static_cast<long long>(s.motor_saturated_steps));
+  std::fprintf(f, "motor_saturated_samples: %lld\n",
+               static_cast<long long>(s.motor_saturated_steps));
   std::fprintf(f, "wall_time_s: %.6f\n", info.wall_time);
   std::fprintf(f, "realtime_factor: %.6g\n", info.wall_time > 0 ? sim / info.wall_time : 0.0);
   std::fprintf(f, "steps_per_second: %.6g\n",
-               info.wall_time > 0 ? double(s.steps) / info.wall_time : 0.0);
+               info.wall_time > 0 ? double(info.loop_steps) / info.wall_time : 0.0);
   if (!info.note.empty())
     std::fprintf(f, "note: \"%s\"\n", info.note.c_str());
   std::fclose(f);

@@ -1,5 +1,6 @@
-// simulate <scenario.yaml> --output <dir> [--library]
-// Headless batch run: writes <dir>/results.csv and <dir>/summary.yaml.
+// simulate_library <scenario.yaml> --output <dir> [--quiet]   (rosrun ... simulate --library)
+// simulate_library <scenario.yaml> --check                      (validate only)
+// Headless batch run through the library's loop: writes <dir>/results.csv and summary.yaml.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -7,6 +8,8 @@
 #include <string>
 
 #include "free_azimuth_ins/batch_run.h"
+#include "free_azimuth_ins/closed_loop.h"
+#include "free_azimuth_ins/config_error.h"
 #include "free_azimuth_ins/scenario_yaml.h"
 
 namespace {
@@ -17,20 +20,23 @@ void onSignal(int) {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: simulate <scenario.yaml> --output <dir> [--library] [--quiet]\n"
-               "  --library  run the ROS-free library loop (no roscore needed)\n");
+               "usage: simulate_library <scenario.yaml> --output <dir> [--quiet]\n"
+               "       simulate_library <scenario.yaml> --check\n"
+               "  the ROS-free library loop (no roscore needed); --check only validates\n");
   return 2;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, out_dir;
-  bool quiet = false;
+  bool quiet = false, check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--output" && i + 1 < argc) {
       out_dir = argv[++i];
     } else if (a == "--library") {
+    } else if (a == "--check") {
+      check = true;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "-h" || a == "--help") {
@@ -45,12 +51,18 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
-  if (scenario_path.empty() || out_dir.empty())
+  if (scenario_path.empty() || (out_dir.empty() && !check))
     return usage();
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
     const free_azimuth_ins::Scenario sc = free_azimuth_ins::loadScenarioFile(scenario_path);
+    if (check) {
+      free_azimuth_ins::ClosedLoop loop(sc);  // builds every block: validates everything
+      std::printf("%s: valid (%lld steps)\n", scenario_path.c_str(),
+                  static_cast<long long>(sc.steps()));
+      return 0;
+    }
     free_azimuth_ins::BatchOptions opt;
     opt.output_dir = out_dir;
     opt.progress_interval = quiet ? 0.0 : 5.0;
@@ -61,11 +73,14 @@ int main(int argc, char** argv) {
         "%s: %lld steps, %.0f s simulated in %.2f s (%.0fx real time)%s\n"
         "  max position error %.4g m, final %.4g m, max tilt %.4g rad\n"
         "  results: %s/results.csv, %s/summary.yaml\n",
-        sc.name.c_str(), static_cast<long long>(st.steps), st.t_end, info.wall_time,
+        sc.name.c_str(), static_cast<long long>(info.loop_steps), st.t_end, info.wall_time,
         info.wall_time > 0 ? st.t_end / info.wall_time : 0.0,
         info.interrupted ? " (interrupted)" : "", st.max_pos_error, st.final_pos_error, st.max_tilt,
         out_dir.c_str(), out_dir.c_str());
     return info.interrupted ? 130 : 0;
+  } catch (const free_azimuth_ins::ConfigError& e) {
+    std::fprintf(stderr, "simulate: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "simulate: %s\n", e.what());
     return 1;

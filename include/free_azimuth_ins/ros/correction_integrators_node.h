@@ -1,0 +1,29 @@
+// correction_integrators: integrators 9 and 10 (N12 = k int theta, N34 = -k int psi) and the
+// constant-moment devices 13, 14 (N3, N4 from the initial conditions); N56 = 0.
+#pragma once
+
+#include "free_azimuth_ins/correction_integrators.h"
+#include "free_azimuth_ins/ros/suite_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+class CorrectionIntegratorsNode : public SuiteNode {
+ public:
+  CorrectionIntegratorsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool done() const override { return k_ > last_step_; }
+
+ protected:
+  std::string waitingFor() const override;
+
+ private:
+  void process();
+  CorrectionIntegrators integrators_;
+  StepQueue<PendulumStep> angles_q_;
+  ros::Subscriber angles_sub_;
+  GatedPublisher<CorrectionMoments> moments_pub_, sample_pub_;
+  int64_t k_ = 0;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

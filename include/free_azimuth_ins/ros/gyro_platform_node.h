@@ -1,0 +1,41 @@
+// gyro_platform: the plant. For each step k: the platform state at t_k (attitude, precession
+// and gimbal angles) from the truth of step k, then, with the correction moments of step k,
+// the advance to t_{k+1}. Publishes the gimbal and housing angles as sensor_msgs/JointState
+// (names of urdf/free_azimuth_platform.urdf) for robot_state_publisher.
+#pragma once
+
+#include <sensor_msgs/JointState.h>
+
+#include "free_azimuth_ins/gyro_platform.h"
+#include "free_azimuth_ins/ros/suite_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+class GyroPlatformNode : public SuiteNode {
+ public:
+  GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool done() const override { return k_ == last_step_ && output_done_; }
+
+ protected:
+  std::string waitingFor() const override;
+
+ private:
+  void process();
+  void publishJoints(const PlatformStep& p);
+
+  GyroPlatform plant_;
+  StepQueue<TruthStep> truth_q_;
+  StepQueue<CorrectionStep> moments_q_;
+  ros::Subscriber truth_sub_, moments_sub_;
+  GatedPublisher<PlatformState> state_pub_, sample_pub_;
+  ros::Publisher progress_pub_, joints_pub_;
+  int64_t k_ = 0;
+  bool output_done_ = false;
+  int progress_every_ = 50;
+  int64_t joint_stride_ = 1;
+  std::string prefix_, platform_frame_;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,53 @@
+// nav_error_monitor: the computed solution against the truth at every output sample: position
+// error, platform tilt and its level angles, azimuth error; writes results.csv and
+// summary.yaml exactly as the library's batch run does, prints progress, and ends the run.
+// In the known-course form it also hands the navigation computer the true platform azimuth
+// over every step (the course "known from elsewhere").
+#pragma once
+
+#include <memory>
+
+#include "free_azimuth_ins/error_monitor.h"
+#include "free_azimuth_ins/results.h"
+#include "free_azimuth_ins/ros/suite_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+class NavErrorMonitorNode : public SuiteNode {
+ public:
+  NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  ~NavErrorMonitorNode() override;
+  bool done() const override { return finished_; }
+
+ protected:
+  std::string waitingFor() const override;
+
+ private:
+  void processSamples();
+  void processCourse();
+  void finish(bool interrupted, const std::string& note);
+  void onWatch(const ros::WallTimerEvent&);
+
+  StepQueue<TruthStep> truth_q_;
+  StepQueue<PlatformStep> platform_q_;
+  StepQueue<PendulumStep> pendulum_q_;
+  StepQueue<CorrectionStep> moments_q_;
+  StepQueue<free_azimuth_ins::NavSolution> nav_q_;
+  StepQueue<TruthStep> course_truth_q_;
+  StepQueue<PlatformStep> course_platform_q_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Publisher errors_pub_, course_pub_;
+  ros::WallTimer watch_timer_;
+  std::unique_ptr<ResultsCsv> csv_;
+  std::string output_dir_;
+  RunStats stats_;
+  int64_t next_sample_ = 0, next_course_ = 0;
+  double course_prev_ = 0.0, progress_interval_ = 5.0;
+  bool finished_ = false, exit_on_stall_ = true;
+  ros::WallTime start_wall_, last_print_, stall_since_;
+  std::string stall_what_;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

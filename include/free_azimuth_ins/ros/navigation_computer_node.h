@@ -1,0 +1,38 @@
+// navigation_computer: latitude, longitude and platform azimuth from the correction moments,
+// in the seed's form, the direction-cosine form or the known-course form (the scenario's
+// navigation.form). Publishes the solution for every step (t_0 from the initial conditions,
+// then t_{k+1} from the moments of step k) and sensor_msgs/NavSatFix at the output interval.
+#pragma once
+
+#include <sensor_msgs/NavSatFix.h>
+
+#include "free_azimuth_ins/navigation_computer.h"
+#include "free_azimuth_ins/ros/suite_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+class NavigationComputerNode : public SuiteNode {
+ public:
+  NavigationComputerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool done() const override { return published_ >= last_step_; }
+
+ protected:
+  std::string waitingFor() const override;
+
+ private:
+  void process();
+  void publish(const free_azimuth_ins::NavSolution& s);
+  NavigationComputer nav_;
+  bool known_course_;
+  StepQueue<CorrectionStep> moments_q_;
+  StepQueue<CourseStep> course_q_;
+  ros::Subscriber moments_sub_, course_sub_;
+  GatedPublisher<NavigationSolution> solution_pub_, sample_pub_;
+  ros::Publisher fix_pub_;
+  int64_t published_ = -1;
+  std::string earth_frame_, fix_frame_;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

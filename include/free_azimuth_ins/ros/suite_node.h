@@ -1,0 +1,143 @@
+// What every node of the suite shares: the scenario (one file, loaded and validated by the
+// library's loader, so every node reads it the same way), its parameters, health reporting on
+// /diagnostics, and a watchdog that names the input a node is waiting for -- and whether
+// anything still publishes it -- when the loop stops moving.
+#pragma once
+
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/ros.h>
+
+#include "free_azimuth_ins/closed_loop.h"
+#include "free_azimuth_ins/ros/lockstep.h"
+#include "free_azimuth_ins/ros/messages.h"
+#include "free_azimuth_ins/ros/ros_params.h"
+#include "free_azimuth_ins/scenario.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+// Topic names (relative: remappable) and the parameter naming the scenario file.
+namespace topics {
+constexpr const char* kTruth = "vehicle/truth";
+constexpr const char* kTruthSample = "vehicle/truth_sample";
+constexpr const char* kTruthFix = "vehicle/fix";
+constexpr const char* kPlatform = "platform/state";
+constexpr const char* kPlatformSample = "platform/state_sample";
+constexpr const char* kPlatformProgress = "platform/progress";
+constexpr const char* kJointStates = "joint_states";
+constexpr const char* kPendulums = "pendulums/angles";
+constexpr const char* kPendulumsSample = "pendulums/angles_sample";
+constexpr const char* kMoments = "integrators/moments";
+constexpr const char* kMomentsSample = "integrators/moments_sample";
+constexpr const char* kNav = "nav/solution";
+constexpr const char* kNavSample = "nav/solution_sample";
+constexpr const char* kNavFix = "nav/fix";
+constexpr const char* kErrors = "monitor/errors";
+constexpr const char* kCourse = "monitor/course";
+constexpr const char* kScenarioParam = "/free_azimuth_ins/scenario";
+constexpr const char* kRealtimeParam = "/free_azimuth_ins/realtime_factor";
+constexpr const char* kRecordingParam = "/free_azimuth_ins/recording";
+constexpr const char* kComposedParam = "/free_azimuth_ins/composed";  // set by composed_suite
+}  // namespace topics
+
+class SuiteNode {
+ public:
+  // Loads the scenario and the common parameters; throws ConfigError on bad input.
+  SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name);
+  virtual ~SuiteNode() = default;
+  SuiteNode(const SuiteNode&) = delete;
+  SuiteNode& operator=(const SuiteNode&) = delete;
+
+  const std::string& name() const { return name_; }
+  bool failed() const { return failed_; }
+  virtual bool done() const = 0;
+
+ protected:
+  // Called after the subclass read its own parameters: reports unknown ones, starts timers.
+  void finishSetup();
+  // The input this node waits for ("" if none), for the watchdog and diagnostics.
+  virtual std::string waitingFor() const = 0;
+  // A rejected message (non-finite value, out of sequence): counted and reported, not used.
+  void reject(const std::string& why);
+  // An error the run cannot go on from (a lost message): reported, then the node stops.
+  void fatal(const std::string& why);
+  void progressed(int64_t step);
+  // Describes whether a topic still has publishers, for stall messages.
+  static std::string publisherNote(const ros::Subscriber& s);
+  // Extra key/values for /diagnostics.
+  virtual void addDiagnostics(diagnostic_msgs::DiagnosticStatus* /*status*/) const {}
+  // Subscribes `topic` into `q`: each message is checked (finite, next in sequence) and pushed,
+  // then `then` runs; a rejected message is counted and dropped, a gap stops the node.
+  template <class Msg, class T>
+  ros::Subscriber subscribeSteps(const std::string& topic, StepQueue<T>* q, int queue,
+                                 std::function<void()> then) {
+    ros::SubscribeOptions so;
+    so.template init<Msg>(topic, queue, [this, q, then](const typename Msg::ConstPtr& m) {
+      const std::lock_guard<std::recursive_mutex> lock(mutex_);
+      T value;
+      std::string bad, why;
+      if (!fromMsg(*m, &value, &bad))
+        return reject("non-finite or malformed " + bad + " in step " + std::to_string(m->step) +
+                      " on " + q->topic());
+      const auto r = q->push(static_cast<int64_t>(m->step), std::move(value), &why);
+      if (r == StepQueue<T>::Result::kGap)
+        return fatal(why);
+      if (r != StepQueue<T>::Result::kOk)
+        return reject(why);
+      then();
+    });
+    so.callback_queue = data_queue_;  // null: the node handle's queue
+    // The loop is a chain of small messages, each waiting for the last: no Nagle delays.
+    so.transport_hints = ros::TransportHints().tcpNoDelay();
+    return nh_.subscribe(so);
+  }
+  // Sample steps (every output_interval, and the last).
+  bool isSample(int64_t step) const { return samples_.contains(step); }
+
+  ros::NodeHandle nh_, pnh_;
+  std::string name_;
+  Scenario scenario_;
+  LoopSetup setup_;
+  int64_t last_step_ = 0;  // N: steps 0..N
+  StepSequence every_step_, samples_;
+  RosParams params_;
+  double stall_timeout_ = 5.0;     // s of wall time without progress while waiting
+  double startup_timeout_ = 60.0;  // the same before the first message (nodes coming up)
+  double realtime_factor_ = 0.0;   // suite-wide pacing (0: as fast as possible)
+  double input_gap_ = 0.0;         // wall time between this node's inputs when paced
+  int recorder_ = 0;               // 1 when rosbag records the run: one more subscriber
+  bool composed_ = false;          // all nodes in one process
+  // Where the loop's data callbacks run: in the composed process, at once (see lockstep.h).
+  ros::CallbackQueueInterface* data_queue_ = nullptr;
+  bool busy_ = false;  // process() is running (re-entry guard)
+  // Data callbacks may run in roscpp's network thread (separate processes) while timers run in
+  // the spinner's: this serialises them. Recursive: in the composed process a node's own
+  // outputs can come back to it within one call chain.
+  mutable std::recursive_mutex mutex_;
+  // Subscriber links a topic needs before its first message goes out: roscpp counts one link
+  // per subscribing process, so in the composed process all consumers make a single link.
+  int links(int consumers) const {
+    return (composed_ ? std::min(consumers, 1) : consumers) + recorder_;
+  }
+  double stallTimeout() const {
+    return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
+  }
+
+ private:
+  void onHealthTimer(const ros::WallTimerEvent&);
+
+  ros::Publisher diag_pub_;
+  ros::WallTimer health_timer_;
+  int64_t progress_step_ = -1;
+  ros::WallTime progress_wall_;
+  long rejected_ = 0;
+  std::string last_rejection_, fatal_reason_;
+  bool failed_ = false, stall_reported_ = false;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,43 @@
+// vehicle_motion: the truth. Publishes the vehicle's motion for every loop step, running ahead
+// of the loop by a bounded window (the truth depends on nothing), paced by the plant's and the
+// monitor's progress, optionally at a real-time factor; publishes /clock (simulated time).
+#pragma once
+
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/vehicle_motion.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+class VehicleMotionNode : public SuiteNode {
+ public:
+  VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool done() const override { return next_ > last_step_ && truth_pub_.held() == 0; }
+
+ protected:
+  std::string waitingFor() const override;
+  void addDiagnostics(diagnostic_msgs::DiagnosticStatus* st) const override;
+
+ private:
+  void pump();
+  void publishStep(int64_t k);
+
+  VehicleMotion vehicle_;
+  GatedPublisher<VehicleTruth> truth_pub_, sample_pub_;
+  ros::Publisher fix_pub_, clock_pub_;
+  ros::Subscriber progress_sub_, errors_sub_;
+  ros::WallTimer pump_timer_;
+  int64_t next_ = 0, plant_done_ = -1, monitor_done_ = -1;
+  int64_t window_ = 200, monitor_window_ = 0;
+  bool pace_plant_ = true, pace_monitor_ = true;
+  double clock_period_ = 0.1, next_clock_ = 0.0;
+  std::string earth_frame_, fix_frame_;
+  ros::WallTime start_wall_;
+  bool started_ = false;
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

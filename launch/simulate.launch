@@ -1,0 +1,44 @@
+<!-- A scenario through the node suite, in simulated time.
+  roslaunch free_azimuth_ins simulate.launch scenario:=<file> [composed:=true] [record:=false]
+            [rviz:=false] [realtime_factor:=0] [output_dir:=<dir>]
+  composed: the six nodes' classes in one process (fast), or one process per node.
+  realtime_factor: 0 runs as fast as the machine allows; 60 paces a run at 60x for watching.
+  output_dir: where nav_error_monitor writes results.csv and summary.yaml ("" : nowhere).
+  record: rosbag records every topic needed to replay the run into <output_dir>/run.bag. -->
+<launch>
+  <arg name="scenario"/>
+  <arg name="composed" default="true"/>
+  <arg name="record" default="false"/>
+  <arg name="rviz" default="false"/>
+  <arg name="realtime_factor" default="0"/>
+  <arg name="output_dir" default=""/>
+  <arg name="bag" default="$(arg output_dir)/run.bag"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
+  <param name="/free_azimuth_ins/realtime_factor" value="$(arg realtime_factor)" type="double"/>
+  <param name="/free_azimuth_ins/recording" value="$(arg record)"/>
+  <param name="/nav_error_monitor/output_dir" value="$(arg output_dir)"/>
+
+  <node if="$(arg composed)" pkg="free_azimuth_ins" type="composed_suite"
+        name="free_azimuth_ins_suite" output="screen" required="true"/>
+  <group unless="$(arg composed)">
+    <node pkg="free_azimuth_ins" type="nav_error_monitor" name="nav_error_monitor"
+          output="screen" required="true"/>
+    <node pkg="free_azimuth_ins" type="navigation_computer" name="navigation_computer"
+          output="screen"/>
+    <node pkg="free_azimuth_ins" type="correction_integrators" name="correction_integrators"
+          output="screen"/>
+    <node pkg="free_azimuth_ins" type="pendulum_sensors" name="pendulum_sensors" output="screen"/>
+    <node pkg="free_azimuth_ins" type="gyro_platform" name="gyro_platform" output="screen"/>
+    <node pkg="free_azimuth_ins" type="vehicle_motion" name="vehicle_motion" output="screen"/>
+  </group>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="screen"
+        args="--output-name=$(arg bag) --tcpnodelay
+              /clock /vehicle/truth /vehicle/truth_sample /vehicle/fix
+              /platform/state /platform/state_sample /platform/progress /joint_states
+              /pendulums/angles /pendulums/angles_sample
+              /integrators/moments /integrators/moments_sample
+              /nav/solution /nav/solution_sample /nav/fix /monitor/errors /monitor/course"/>
+</launch>

@@ -1,0 +1,47 @@
+// composed_suite: the six nodes' classes in one process (nodelets do not work on this Debian;
+// roscpp's intra-process path carries the messages by pointer). Each class reads its
+// parameters from /<node name>/ exactly as the separate nodes do, and every block computes by
+// step number only, so the results are the same bits as the separate nodes' and the library's.
+// One thread: the loop's data topics are delivered at once in the publishing thread (see
+// ImmediateCallbackQueue in lockstep.h), so a published truth message runs the whole step.
+// A second thread does not pay: handing messages between threads costs more than a step.
+#include <memory>
+#include <vector>
+
+#include "free_azimuth_ins/ros/correction_integrators_node.h"
+#include "free_azimuth_ins/ros/gyro_platform_node.h"
+#include "free_azimuth_ins/ros/nav_error_monitor_node.h"
+#include "free_azimuth_ins/ros/navigation_computer_node.h"
+#include "free_azimuth_ins/ros/pendulum_sensors_node.h"
+#include "free_azimuth_ins/ros/vehicle_motion_node.h"
+
+namespace fr = free_azimuth_ins::ros_io;
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "free_azimuth_ins_suite");
+  ros::NodeHandle nh;
+  ros::param::set(fr::topics::kComposedParam, true);
+  std::vector<std::unique_ptr<fr::SuiteNode>> nodes;
+  try {
+    // Consumers first, so the vehicle finds its subscribers connected.
+    nodes.emplace_back(new fr::NavErrorMonitorNode(nh, ros::NodeHandle("/nav_error_monitor")));
+    nodes.emplace_back(new fr::NavigationComputerNode(nh, ros::NodeHandle("/navigation_computer")));
+    nodes.emplace_back(
+        new fr::CorrectionIntegratorsNode(nh, ros::NodeHandle("/correction_integrators")));
+    nodes.emplace_back(new fr::PendulumSensorsNode(nh, ros::NodeHandle("/pendulum_sensors")));
+    nodes.emplace_back(new fr::GyroPlatformNode(nh, ros::NodeHandle("/gyro_platform")));
+    nodes.emplace_back(new fr::VehicleMotionNode(nh, ros::NodeHandle("/vehicle_motion")));
+  } catch (const free_azimuth_ins::ConfigError& e) {
+    ROS_FATAL("composed_suite: bad configuration: %s", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL("composed_suite: %s", e.what());
+    return 1;
+  }
+  ros::spin();  // until the monitor ends the run, or a node fails, or Ctrl-C
+  bool failed = false;
+  for (const auto& n : nodes)
+    failed = failed || n->failed();
+  nodes.clear();  // the monitor writes its summary if the run did not finish
+  return failed ? 1 : 0;
+}

@@ -1,0 +1,9 @@
+// correction_integrators: one block of the scheme as its own ROS node (see
+// include/free_azimuth_ins/ros/).
+#include "free_azimuth_ins/ros/correction_integrators_node.h"
+#include "free_azimuth_ins/ros/node_main.h"
+
+int main(int argc, char** argv) {
+  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::CorrectionIntegratorsNode>(
+      argc, argv, "correction_integrators");
+}

@@ -1,0 +1,53 @@
+#include "free_azimuth_ins/ros/correction_integrators_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
+                                                     const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "correction_integrators"),
+      integrators_(setup_.integrators, setup_.h),
+      angles_q_(topics::kPendulums, every_step_) {
+  // gyro_platform and navigation_computer.
+  const int moment_subs = params_.integer("moments_subscribers", links(2), 0, 100);
+  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  moments_pub_ = GatedPublisher<CorrectionMoments>(
+      nh_.advertise<CorrectionMoments>(topics::kMoments, queue), moment_subs);
+  sample_pub_ = GatedPublisher<CorrectionMoments>(
+      nh_.advertise<CorrectionMoments>(topics::kMomentsSample, queue), sample_subs);
+  angles_sub_ =
+      subscribeSteps<PendulumAngles>(topics::kPendulums, &angles_q_, queue, [this] { process(); });
+  finishSetup();
+  ROS_INFO("correction_integrators: k = %.6g N m/(rad s), N3 = %.6g N m, N4 = %.6g N m",
+           setup_.integrators.k, setup_.integrators.N3, setup_.integrators.N4);
+}
+
+void CorrectionIntegratorsNode::process() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  while (k_ <= last_step_ && angles_q_.has(k_)) {
+    const CorrectionStep c = integrators_.update(angles_q_.front());
+    angles_q_.pop();
+    boost::shared_ptr<CorrectionMoments> m(new CorrectionMoments);
+    toMsg(c, m.get());
+    moments_pub_.publish(m);
+    if (isSample(k_))
+      sample_pub_.publish(m);
+    progressed(k_);
+    ++k_;
+  }
+}
+
+std::string CorrectionIntegratorsNode::waitingFor() const {
+  if (!moments_pub_.open())
+    return "subscribers on " + moments_pub_.topic() + " (gyro_platform, navigation_computer)";
+  if (k_ > last_step_)
+    return "";
+  return "step " + std::to_string(k_) + " on " + angles_sub_.getTopic() +
+         publisherNote(angles_sub_);
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,106 @@
+#include "free_azimuth_ins/ros/gyro_platform_node.h"
+
+#include <cmath>
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "gyro_platform"),
+      plant_(setup_.gyro, setup_.q_PtoI0, setup_.h, initialMoments(setup_)),
+      truth_q_(topics::kTruth, every_step_),
+      moments_q_(topics::kMoments, every_step_) {
+  const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
+  progress_every_ = params_.integer("progress_every", 50, 1, 100000);
+  const double joint_interval =
+      params_.number("joint_state_interval", scenario_.output_interval, setup_.h * 0.999, 1e6);
+  joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
+  prefix_ = params_.text("joint_prefix", "");
+  platform_frame_ = params_.text("platform_frame", "platform");
+  const int state_subs = params_.integer("state_subscribers", links(known_course ? 2 : 1), 0, 100);
+  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  state_pub_ = GatedPublisher<PlatformState>(nh_.advertise<PlatformState>(topics::kPlatform, queue),
+                                             state_subs);
+  sample_pub_ = GatedPublisher<PlatformState>(
+      nh_.advertise<PlatformState>(topics::kPlatformSample, queue), sample_subs);
+  progress_pub_ = nh_.advertise<LoopProgress>(topics::kPlatformProgress, 100);
+  joints_pub_ = nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, 100);
+  truth_sub_ =
+      subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
+  moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
+                                                   [this] { process(); });
+  finishSetup();
+}
+
+void GyroPlatformNode::process() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  for (;;) {
+    if (!output_done_) {
+      if (!truth_q_.has(k_))
+        return;
+      const PlatformStep p = plant_.output(truth_q_.front());
+      boost::shared_ptr<PlatformState> m(new PlatformState);
+      toMsg(p, m.get());
+      m->header.frame_id = platform_frame_;
+      state_pub_.publish(m);
+      if (isSample(k_))
+        sample_pub_.publish(m);
+      if (k_ % joint_stride_ == 0 || k_ == last_step_)
+        publishJoints(p);
+      output_done_ = true;
+      progressed(k_);
+      if (k_ % progress_every_ == 0 || k_ == last_step_) {
+        const boost::shared_ptr<LoopProgress> pr(new LoopProgress);  // by pointer: no copy
+        pr->header.stamp = m->header.stamp;
+        pr->step = k_;
+        pr->node = name_;
+        progress_pub_.publish(pr);
+      }
+    }
+    if (k_ == last_step_ || !moments_q_.has(k_))
+      return;
+    plant_.advance(moments_q_.front(), truth_q_.front());
+    truth_q_.pop();
+    moments_q_.pop();
+    ++k_;
+    output_done_ = false;
+  }
+}
+
+void GyroPlatformNode::publishJoints(const PlatformStep& p) {
+  const boost::shared_ptr<sensor_msgs::JointState> msg(new sensor_msgs::JointState);
+  sensor_msgs::JointState& js = *msg;
+  js.header.stamp = ros::Time(p.t);
+  js.name = {prefix_ + "outer_gimbal_joint", prefix_ + "middle_gimbal_joint",
+             prefix_ + "inner_gimbal_joint", prefix_ + "housing_1_joint",
+             prefix_ + "housing_3_joint",    prefix_ + "housing_5_joint"};
+  // Housings 1, 3, 5 turn by the deviation of their pair's precession angle from pi/2; 2, 4, 6
+  // are the URDF's mimic joints (the anti-parallelogram).
+  js.position = {p.gimbal.x(),
+                 p.gimbal.y(),
+                 p.gimbal.z(),
+                 p.precession.x() - M_PI / 2,
+                 p.precession.y() - M_PI / 2,
+                 p.precession.z() - M_PI / 2};
+  js.velocity = {p.gimbal_rate.x(),     p.gimbal_rate.y(),     p.gimbal_rate.z(),
+                 p.precession_rate.x(), p.precession_rate.y(), p.precession_rate.z()};
+  joints_pub_.publish(msg);
+}
+
+std::string GyroPlatformNode::waitingFor() const {
+  if (!state_pub_.open())
+    return "subscribers on " + state_pub_.topic() + " (pendulum_sensors)";
+  if (!output_done_)
+    return "step " + std::to_string(k_) + " on " + truth_sub_.getTopic() +
+           publisherNote(truth_sub_);
+  if (k_ < last_step_)
+    return "step " + std::to_string(k_) + " on " + moments_sub_.getTopic() +
+           publisherNote(moments_sub_);
+  return "";
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

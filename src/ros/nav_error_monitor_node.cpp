@@ -1,0 +1,181 @@
+#include "free_azimuth_ins/ros/nav_error_monitor_node.h"
+
+#include <filesystem>
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "nav_error_monitor"),
+      truth_q_(topics::kTruthSample, samples_),
+      platform_q_(topics::kPlatformSample, samples_),
+      pendulum_q_(topics::kPendulumsSample, samples_),
+      moments_q_(topics::kMomentsSample, samples_),
+      nav_q_(topics::kNavSample, samples_),
+      course_truth_q_(topics::kTruth, every_step_),
+      course_platform_q_(topics::kPlatform, every_step_),
+      course_prev_(setup_.navigation.az0) {
+  output_dir_ = params_.text("output_dir", "");
+  // Between output samples the monitor legitimately waits output_interval of simulated time.
+  input_gap_ = realtime_factor_ > 0 ? scenario_.output_interval / realtime_factor_ : 0.0;
+  progress_interval_ = params_.number("progress_interval", 5.0, 0.0, 1e6);
+  exit_on_stall_ = params_.boolean("exit_on_stall", true);
+  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  errors_pub_ = nh_.advertise<NavigationErrors>(topics::kErrors, 100);
+  auto then = [this] { processSamples(); };
+  subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruthSample, &truth_q_, queue, then));
+  subs_.push_back(
+      subscribeSteps<PlatformState>(topics::kPlatformSample, &platform_q_, queue, then));
+  subs_.push_back(
+      subscribeSteps<PendulumAngles>(topics::kPendulumsSample, &pendulum_q_, queue, then));
+  subs_.push_back(
+      subscribeSteps<CorrectionMoments>(topics::kMomentsSample, &moments_q_, queue, then));
+  subs_.push_back(subscribeSteps<NavigationSolution>(topics::kNavSample, &nav_q_, queue, then));
+  if (scenario_.nav_form == NavForm::kKnownCourse) {
+    course_pub_ = nh_.advertise<PlatformCourse>(topics::kCourse, queue);
+    auto course = [this] { processCourse(); };
+    subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruth, &course_truth_q_, queue, course));
+    subs_.push_back(
+        subscribeSteps<PlatformState>(topics::kPlatform, &course_platform_q_, queue, course));
+  }
+  if (!output_dir_.empty()) {
+    std::filesystem::create_directories(output_dir_);
+    csv_.reset(new ResultsCsv(output_dir_ + "/results.csv"));
+  }
+  watch_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), &NavErrorMonitorNode::onWatch, this);
+  finishSetup();
+  start_wall_ = last_print_ = ros::WallTime::now();
+}
+
+NavErrorMonitorNode::~NavErrorMonitorNode() {
+  // Shut down before the end (Ctrl-C, a node gone): what was computed stays on disk.
+  if (!finished_ && csv_)
+    finish(true, "stopped before the end of the scenario");
+}
+
+void NavErrorMonitorNode::processSamples() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  while (next_sample_ >= 0 && truth_q_.has(next_sample_) && platform_q_.has(next_sample_) &&
+         pendulum_q_.has(next_sample_) && moments_q_.has(next_sample_) &&
+         nav_q_.has(next_sample_)) {
+    LoopSample s;
+    s.truth = truth_q_.front();
+    s.platform = platform_q_.front();
+    s.pendulums = pendulum_q_.front();
+    s.moments = moments_q_.front();
+    s.nav = nav_q_.front();
+    truth_q_.pop();
+    platform_q_.pop();
+    pendulum_q_.pop();
+    moments_q_.pop();
+    nav_q_.pop();
+    s.errors = computeErrors(s.truth, s.platform, s.nav, setup_.earth);
+    stats_.add(s.errors, s.nav, s.platform);
+    if (csv_)
+      csv_->write(makeRow(s));
+    const boost::shared_ptr<NavigationErrors> e(new NavigationErrors);
+    toMsg(s.errors, e.get());
+    errors_pub_.publish(e);
+    progressed(next_sample_);
+    const ros::WallTime now = ros::WallTime::now();
+    if (progress_interval_ > 0 && (now - last_print_).toSec() >= progress_interval_) {
+      last_print_ = now;
+      const double wall = (now - start_wall_).toSec();
+      ROS_INFO("t = %.0f s (%.1f%%), %.0fx real time, position error %.3g m", s.truth.t,
+               100.0 * double(next_sample_) / double(std::max<int64_t>(1, last_step_)),
+               s.truth.t / wall, s.errors.position_error);
+      if (csv_)
+        csv_->flush();
+    }
+    const int64_t k = next_sample_;
+    next_sample_ = samples_.after(k);
+    if (k == last_step_)
+      finish(false, "");
+  }
+}
+
+void NavErrorMonitorNode::processCourse() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  while (next_course_ >= 0 && course_truth_q_.has(next_course_) &&
+         course_platform_q_.has(next_course_)) {
+    const CourseStep c =
+        trueCourse(course_truth_q_.front(), course_platform_q_.front(), setup_.earth, course_prev_);
+    course_truth_q_.pop();
+    course_platform_q_.pop();
+    course_prev_ = c.azimuth.value(1.0).x();
+    boost::shared_ptr<PlatformCourse> m(new PlatformCourse);
+    toMsg(c, m.get());
+    course_pub_.publish(m);
+    next_course_ = every_step_.after(next_course_);
+  }
+}
+
+void NavErrorMonitorNode::finish(bool interrupted, const std::string& note) {
+  if (finished_)
+    return;
+  finished_ = true;
+  SummaryInfo info;
+  info.scenario = scenario_.name;
+  info.mode = "ros";
+  info.duration = scenario_.duration;
+  info.loop_rate = scenario_.loop_rate;
+  info.loop_steps = stats_.samples > 0 ? std::llround(stats_.t_end / setup_.h) + 1 : 0;
+  info.wall_time = (ros::WallTime::now() - start_wall_).toSec();
+  info.interrupted = interrupted;
+  info.note = note;
+  if (csv_) {
+    csv_->flush();
+    writeSummary(output_dir_ + "/summary.yaml", info, stats_);
+  }
+  if (!interrupted)
+    ROS_INFO(
+        "nav_error_monitor: done: %lld samples, max position error %.4g m, max tilt %.4g "
+        "rad, %.1f s wall (%.0fx real time)",
+        static_cast<long long>(stats_.samples), stats_.max_pos_error, stats_.max_tilt,
+        info.wall_time, info.wall_time > 0 ? stats_.t_end / info.wall_time : 0.0);
+  ros::requestShutdown();
+}
+
+void NavErrorMonitorNode::onWatch(const ros::WallTimerEvent&) {
+  const std::lock_guard<std::recursive_mutex> lock(mutex_);
+  if (finished_ || !exit_on_stall_)
+    return;
+  // After the watchdog's report, end the run with what we have rather than hang.
+  const std::string waiting = waitingFor();
+  if (waiting.empty() || waiting != stall_what_) {
+    stall_what_ = waiting;
+    stall_since_ = ros::WallTime::now();
+    return;
+  }
+  if ((ros::WallTime::now() - stall_since_).toSec() > 2.0 * stallTimeout()) {
+    ROS_ERROR("nav_error_monitor: the loop has stopped: %s; ending the run", waiting.c_str());
+    finish(true, "stalled: " + waiting);
+    fatal("the loop has stopped: " + waiting);
+  }
+}
+
+std::string NavErrorMonitorNode::waitingFor() const {
+  if (finished_ || next_sample_ < 0)
+    return "";
+  const int64_t k = next_sample_;
+  auto need = [&](bool have, size_t i, const std::string& from) -> std::string {
+    return have ? ""
+                : "step " + std::to_string(k) + " on " + subs_[i].getTopic() + " (" + from + ")" +
+                      publisherNote(subs_[i]);
+  };
+  for (const std::string& w :
+       {need(truth_q_.has(k), 0, "vehicle_motion"), need(platform_q_.has(k), 1, "gyro_platform"),
+        need(pendulum_q_.has(k), 2, "pendulum_sensors"),
+        need(moments_q_.has(k), 3, "correction_integrators"),
+        need(nav_q_.has(k), 4, "navigation_computer")})
+    if (!w.empty())
+      return w;
+  return "";
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,85 @@
+#include "free_azimuth_ins/ros/navigation_computer_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
+                                               const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "navigation_computer"),
+      nav_(setup_.navigation, setup_.h),
+      known_course_(setup_.navigation.form == NavForm::kKnownCourse),
+      moments_q_(topics::kMoments, every_step_),
+      course_q_(topics::kCourse, every_step_) {
+  earth_frame_ = params_.text("earth_frame", "earth");
+  fix_frame_ = params_.text("fix_frame", "base_link");
+  const int solution_subs = params_.integer("solution_subscribers", links(0), 0, 100);
+  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  solution_pub_ = GatedPublisher<NavigationSolution>(
+      nh_.advertise<NavigationSolution>(topics::kNav, queue), solution_subs);
+  sample_pub_ = GatedPublisher<NavigationSolution>(
+      nh_.advertise<NavigationSolution>(topics::kNavSample, queue), sample_subs);
+  fix_pub_ = nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, 100);
+  moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
+                                                   [this] { process(); });
+  if (known_course_)
+    course_sub_ =
+        subscribeSteps<PlatformCourse>(topics::kCourse, &course_q_, queue, [this] { process(); });
+  finishSetup();
+  publish(nav_.initial());  // t_0: the initial conditions as the computer believes them
+}
+
+void NavigationComputerNode::publish(const free_azimuth_ins::NavSolution& s) {
+  boost::shared_ptr<NavigationSolution> m(new NavigationSolution);
+  toMsg(s, m.get());
+  m->header.frame_id = earth_frame_;
+  solution_pub_.publish(m);
+  if (isSample(s.step)) {
+    sample_pub_.publish(m);
+    const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
+    fix->header.stamp = m->header.stamp;
+    fix->header.frame_id = fix_frame_;
+    fix->status.status =
+        s.valid ? sensor_msgs::NavSatStatus::STATUS_FIX : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+    fix->latitude = s.lat * kRadToDeg;
+    fix->longitude = s.lon * kRadToDeg;
+    fix->altitude = 0.0;
+    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+    fix_pub_.publish(fix);
+  }
+  published_ = s.step;
+  if (s.step > 0)
+    progressed(s.step);  // t_0 is not progress of the loop
+}
+
+void NavigationComputerNode::process() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  // The moments of step k take the solution from t_k to t_{k+1}.
+  for (int64_t k = published_; k < last_step_ && moments_q_.has(k); k = published_) {
+    if (known_course_ && !course_q_.has(k))
+      return;
+    const free_azimuth_ins::NavSolution s =
+        nav_.update(moments_q_.front(), known_course_ ? &course_q_.front() : nullptr);
+    moments_q_.pop();
+    if (known_course_)
+      course_q_.pop();
+    publish(s);
+  }
+}
+
+std::string NavigationComputerNode::waitingFor() const {
+  if (!sample_pub_.open())
+    return "subscribers on " + sample_pub_.topic() + " (nav_error_monitor)";
+  if (published_ >= last_step_)
+    return "";
+  if (!moments_q_.has(published_))
+    return "step " + std::to_string(published_) + " on " + moments_sub_.getTopic() +
+           publisherNote(moments_sub_);
+  return "step " + std::to_string(published_) + " on " + course_sub_.getTopic() +
+         publisherNote(course_sub_);
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,70 @@
+#include "free_azimuth_ins/ros/pendulum_sensors_node.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "pendulum_sensors"),
+      pendulums_(setup_.pendulum, setup_.h),
+      truth_q_(topics::kTruth, every_step_),
+      platform_q_(topics::kPlatform, every_step_) {
+  const double joint_interval =
+      params_.number("joint_state_interval", scenario_.output_interval, setup_.h * 0.999, 1e6);
+  joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
+  prefix_ = params_.text("joint_prefix", "");
+  platform_frame_ = params_.text("platform_frame", "platform");
+  const int angle_subs = params_.integer("angles_subscribers", links(1), 0, 100);
+  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  angles_pub_ = GatedPublisher<PendulumAngles>(
+      nh_.advertise<PendulumAngles>(topics::kPendulums, queue), angle_subs);
+  sample_pub_ = GatedPublisher<PendulumAngles>(
+      nh_.advertise<PendulumAngles>(topics::kPendulumsSample, queue), sample_subs);
+  joints_pub_ = nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, 100);
+  truth_sub_ =
+      subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
+  platform_sub_ =
+      subscribeSteps<PlatformState>(topics::kPlatform, &platform_q_, queue, [this] { process(); });
+  finishSetup();
+}
+
+void PendulumSensorsNode::process() {
+  const Busy busy(&busy_);
+  if (!busy.entered())
+    return;  // the running loop takes what has arrived
+  while (k_ <= last_step_ && truth_q_.has(k_) && platform_q_.has(k_)) {
+    const PendulumStep p = pendulums_.update(platform_q_.front(), truth_q_.front());
+    truth_q_.pop();
+    platform_q_.pop();
+    boost::shared_ptr<PendulumAngles> m(new PendulumAngles);
+    toMsg(p, m.get());
+    m->header.frame_id = platform_frame_;
+    angles_pub_.publish(m);
+    if (isSample(k_))
+      sample_pub_.publish(m);
+    if (k_ % joint_stride_ == 0 || k_ == last_step_) {
+      const boost::shared_ptr<sensor_msgs::JointState> js(new sensor_msgs::JointState);
+      js->header.stamp = m->header.stamp;
+      js->name = {prefix_ + "pendulum_7_joint", prefix_ + "pendulum_8_joint"};
+      js->position = {p.theta, p.psi};
+      joints_pub_.publish(js);
+    }
+    progressed(k_);
+    ++k_;
+  }
+}
+
+std::string PendulumSensorsNode::waitingFor() const {
+  if (!angles_pub_.open())
+    return "subscribers on " + angles_pub_.topic() + " (correction_integrators)";
+  if (k_ > last_step_)
+    return "";
+  if (!truth_q_.has(k_))
+    return "step " + std::to_string(k_) + " on " + truth_sub_.getTopic() +
+           publisherNote(truth_sub_);
+  return "step " + std::to_string(k_) + " on " + platform_sub_.getTopic() +
+         publisherNote(platform_sub_);
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

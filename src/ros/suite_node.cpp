@@ -1,0 +1,119 @@
+#include "free_azimuth_ins/ros/suite_node.h"
+
+#include "free_azimuth_ins/scenario_yaml.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
+    : nh_(nh), pnh_(pnh), name_(name), params_(pnh) {
+  const std::string path = RosParams::requiredGlobalText(topics::kScenarioParam);
+  scenario_ = loadScenarioFile(path);
+  setup_ = makeLoopSetup(scenario_);
+  last_step_ = scenario_.steps();
+  every_step_ = StepSequence{1, last_step_, 0};
+  samples_ = StepSequence{
+      std::max<int64_t>(1, std::llround(scenario_.output_interval * scenario_.loop_rate)),
+      last_step_, 0};
+  stall_timeout_ = params_.number("stall_timeout", 5.0, 0.1, 3600.0);
+  startup_timeout_ = params_.number("startup_timeout", 60.0, 0.1, 3600.0);
+  ros::param::get(topics::kRealtimeParam, realtime_factor_);
+  requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
+  input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;
+  bool recording = false;
+  ros::param::get(topics::kRecordingParam, recording);
+  recorder_ = recording ? 1 : 0;
+  ros::param::get(topics::kComposedParam, composed_);
+  // The loop's data callbacks run at once where the message arrives (see lockstep.h): in the
+  // composed process the publisher's call, in a separate one roscpp's network thread.
+  static ImmediateCallbackQueue immediate;
+  if (params_.boolean("immediate_delivery", true))
+    data_queue_ = &immediate;
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  progress_wall_ = ros::WallTime::now();
+}
+
+void SuiteNode::finishSetup() {
+  params_.finish();
+  health_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &SuiteNode::onHealthTimer, this);
+}
+
+void SuiteNode::reject(const std::string& why) {
+  ++rejected_;
+  last_rejection_ = why;
+  ROS_WARN_THROTTLE(1.0, "%s: rejected a message: %s (%ld so far)", name_.c_str(), why.c_str(),
+                    rejected_);
+}
+
+void SuiteNode::fatal(const std::string& why) {
+  if (failed_)
+    return;
+  failed_ = true;
+  fatal_reason_ = why;
+  ROS_FATAL("%s: %s; stopping", name_.c_str(), why.c_str());
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = "free_azimuth_ins: " + name_;
+  st.hardware_id = name_;
+  st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+  st.message = why;
+  a.status.push_back(st);
+  diag_pub_.publish(a);
+  ros::requestShutdown();
+}
+
+void SuiteNode::progressed(int64_t step) {
+  progress_step_ = step;
+  progress_wall_ = ros::WallTime::now();
+  stall_reported_ = false;
+}
+
+std::string SuiteNode::publisherNote(const ros::Subscriber& s) {
+  const uint32_t n = s.getNumPublishers();
+  if (n == 0)
+    return " -- nothing publishes " + s.getTopic() + " any more (its node is gone or never came)";
+  return " (" + std::to_string(n) + " publisher" + (n > 1 ? "s" : "") + " connected)";
+}
+
+void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
+  const std::lock_guard<std::recursive_mutex> lock(mutex_);
+  const std::string waiting = done() ? "" : waitingFor();
+  const double idle = (ros::WallTime::now() - progress_wall_).toSec();
+  const bool stalled = !waiting.empty() && idle > stallTimeout();
+  if (stalled && !stall_reported_) {
+    ROS_ERROR("%s: no progress for %.1f s: %s", name_.c_str(), idle, waiting.c_str());
+    stall_reported_ = true;
+  }
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = "free_azimuth_ins: " + name_;
+  st.hardware_id = name_;
+  st.level = failed_         ? diagnostic_msgs::DiagnosticStatus::ERROR
+             : stalled       ? diagnostic_msgs::DiagnosticStatus::ERROR
+             : rejected_ > 0 ? diagnostic_msgs::DiagnosticStatus::WARN
+                             : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = failed_         ? fatal_reason_
+               : stalled       ? "stalled: " + waiting
+               : done()        ? "done"
+               : rejected_ > 0 ? "rejected " + std::to_string(rejected_) + " messages"
+                               : "running";
+  auto kv = [&](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue x;
+    x.key = k;
+    x.value = v;
+    st.values.push_back(x);
+  };
+  kv("step", std::to_string(progress_step_));
+  kv("last step", std::to_string(last_step_));
+  kv("rejected messages", std::to_string(rejected_));
+  kv("last rejection", last_rejection_);
+  kv("waiting for", waiting);
+  addDiagnostics(&st);
+  a.status.push_back(st);
+  diag_pub_.publish(a);
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

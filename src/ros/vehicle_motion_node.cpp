@@ -1,0 +1,137 @@
+#include "free_azimuth_ins/ros/vehicle_motion_node.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(setup_.route, setup_.earth, setup_.h) {
+  const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
+  window_ = params_.integer("window", 200, 1, 100000);
+  // /clock costs roscpp tens of microseconds a message (it wakes its timer threads): by default
+  // 1 s of simulated time when running flat out, about every 20 ms of wall time when paced.
+  const double auto_clock =
+      realtime_factor_ > 0 ? std::clamp(0.02 * realtime_factor_, setup_.h, 1.0) : 1.0;
+  clock_period_ = params_.number("clock_period", auto_clock, 1e-6, 1e6);
+  pace_plant_ = params_.boolean("pace_on_platform", true);
+  pace_monitor_ = params_.boolean("pace_on_monitor", true);
+  // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
+  const int truth_subs = params_.integer("truth_subscribers", links(known_course ? 3 : 2), 0, 100);
+  const int sample_subs =
+      params_.integer("sample_subscribers", links(pace_monitor_ ? 1 : 0), 0, 100);
+  earth_frame_ = params_.text("earth_frame", "earth");
+  fix_frame_ = params_.text("fix_frame", "base_link");
+  const int queue = static_cast<int>(window_ + 16);
+  truth_pub_ =
+      GatedPublisher<VehicleTruth>(nh_.advertise<VehicleTruth>(topics::kTruth, queue), truth_subs);
+  sample_pub_ = GatedPublisher<VehicleTruth>(
+      nh_.advertise<VehicleTruth>(topics::kTruthSample, queue), sample_subs);
+  fix_pub_ = nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, 100);
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // The monitor acknowledges output samples: let the vehicle run two samples ahead of it.
+  monitor_window_ = 2 * samples_.stride + window_;
+  progress_sub_ = nh_.subscribe<LoopProgress>(
+      topics::kPlatformProgress, 100,
+      [this](const LoopProgress::ConstPtr& m) {
+        plant_done_ = std::max<int64_t>(plant_done_, static_cast<int64_t>(m->step));
+        pump();
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  errors_sub_ = nh_.subscribe<NavigationErrors>(
+      topics::kErrors, 100,
+      [this](const NavigationErrors::ConstPtr& m) {
+        monitor_done_ = std::max<int64_t>(monitor_done_, static_cast<int64_t>(m->step));
+        pump();
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  pump_timer_ =
+      nh_.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { pump(); });
+  finishSetup();
+  ROS_INFO("vehicle_motion: %s, %lld steps of %.6g s%s", vehicle_.route().describe().c_str(),
+           static_cast<long long>(last_step_), setup_.h,
+           realtime_factor_ > 0 ? (", paced at " + formatValue(realtime_factor_) + "x").c_str()
+                                : ", as fast as possible");
+}
+
+void VehicleMotionNode::pump() {
+  const std::lock_guard<std::recursive_mutex> lock(mutex_);
+  const bool open = truth_pub_.flush() & sample_pub_.flush();
+  if (!open)
+    return;  // hold on until the graph is connected
+  if (!started_) {
+    started_ = true;
+    start_wall_ = ros::WallTime::now();
+  }
+  int64_t limit = last_step_;
+  if (pace_plant_)
+    limit = std::min(limit, plant_done_ + window_);
+  if (pace_monitor_)
+    limit = std::min(limit, monitor_done_ + monitor_window_);
+  while (next_ <= limit) {
+    if (realtime_factor_ > 0.0) {
+      const double due = vehicle_.time(next_) / realtime_factor_;
+      if ((ros::WallTime::now() - start_wall_).toSec() < due)
+        break;  // the timer comes back
+    }
+    publishStep(next_++);
+  }
+}
+
+void VehicleMotionNode::publishStep(int64_t k) {
+  const TruthStep ts = vehicle_.output(k);
+  if (ts.t >= next_clock_ || k == 0 || k == last_step_) {
+    // Published by pointer: roscpp serialises (and wakes its I/O thread for) by-value messages.
+    const boost::shared_ptr<rosgraph_msgs::Clock> c(new rosgraph_msgs::Clock);
+    c->clock = ros::Time(ts.t);
+    clock_pub_.publish(c);
+    next_clock_ = ts.t + clock_period_;
+  }
+  boost::shared_ptr<VehicleTruth> m(new VehicleTruth);
+  toMsg(ts, m.get());
+  m->header.frame_id = earth_frame_;
+  truth_pub_.publish(m);
+  if (isSample(k)) {
+    sample_pub_.publish(m);
+    const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
+    fix->header.stamp = m->header.stamp;
+    fix->header.frame_id = fix_frame_;
+    fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+    const GeoPosition g = latLonFromUp(ts.state.n_E);
+    fix->latitude = g.lat * kRadToDeg;
+    fix->longitude = g.lon * kRadToDeg;
+    fix->altitude = 0.0;  // on the sphere S
+    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+    fix_pub_.publish(fix);
+  }
+  progressed(k);
+}
+
+std::string VehicleMotionNode::waitingFor() const {
+  if (!truth_pub_.open())
+    return "subscribers on " + truth_pub_.topic() + ": " +
+           std::to_string(truth_pub_.subscribers()) + " of " +
+           std::to_string(truth_pub_.minSubscribers()) + " connected";
+  if (!sample_pub_.open())
+    return "subscribers on " + sample_pub_.topic() + " (nav_error_monitor)";
+  if (next_ > last_step_)
+    return "";
+  if (pace_plant_ && next_ > plant_done_ + window_)
+    return "gyro_platform's progress past step " + std::to_string(plant_done_) + " on " +
+           progress_sub_.getTopic() + publisherNote(progress_sub_);
+  if (pace_monitor_ && next_ > monitor_done_ + monitor_window_)
+    return "nav_error_monitor's errors past step " + std::to_string(monitor_done_) + " on " +
+           errors_sub_.getTopic() + publisherNote(errors_sub_);
+  return "";
+}
+
+void VehicleMotionNode::addDiagnostics(diagnostic_msgs::DiagnosticStatus* st) const {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = "published up to step";
+  kv.value = std::to_string(next_ - 1);
+  st->values.push_back(kv);
+}
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins
