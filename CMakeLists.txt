@@ -129,6 +129,13 @@ if(CATKIN_ENABLE_TESTING)
       COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py --junit-xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${t}.xml"
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # rostests: the node suite, each with its own master (rostest starts one on a free port).
+  find_package(rostest REQUIRED)
+  foreach(t suite_composed suite_separate node_faults)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
+      add_rostest(test/rostest/${t}.test)
+    endif()
+  endforeach()
   foreach(t ${FAI_GTESTS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.cpp)
       catkin_add_gtest(${t} test/${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

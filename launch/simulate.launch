@@ -13,6 +13,8 @@
   <arg name="realtime_factor" default="0"/>
   <arg name="output_dir" default=""/>
   <arg name="bag" default="$(arg output_dir)/run.bag"/>
+  <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
+  <arg name="required" default="true"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
@@ -21,10 +23,10 @@
   <param name="/nav_error_monitor/output_dir" value="$(arg output_dir)"/>
 
   <node if="$(arg composed)" pkg="free_azimuth_ins" type="composed_suite"
-        name="free_azimuth_ins_suite" output="screen" required="true"/>
+        name="free_azimuth_ins_suite" output="screen" required="$(arg required)"/>
   <group unless="$(arg composed)">
     <node pkg="free_azimuth_ins" type="nav_error_monitor" name="nav_error_monitor"
-          output="screen" required="true"/>
+          output="screen" required="$(arg required)"/>
     <node pkg="free_azimuth_ins" type="navigation_computer" name="navigation_computer"
           output="screen"/>
     <node pkg="free_azimuth_ins" type="correction_integrators" name="correction_integrators"
@@ -34,11 +36,10 @@
     <node pkg="free_azimuth_ins" type="vehicle_motion" name="vehicle_motion" output="screen"/>
   </group>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="screen"
-        args="--output-name=$(arg bag) --tcpnodelay
-              /clock /vehicle/truth /vehicle/truth_sample /vehicle/fix
-              /platform/state /platform/state_sample /platform/progress /joint_states
-              /pendulums/angles /pendulums/angles_sample
-              /integrators/moments /integrators/moments_sample
-              /nav/solution /nav/solution_sample /nav/fix /monitor/errors /monitor/course"/>
+  <!-- record_run, not rosbag record: it acknowledges what it has, so the suite paces on it and
+       no message is lost however fast the run goes; its bags are byte-identical run to run. -->
+  <node if="$(arg record)" pkg="free_azimuth_ins" type="record_run" name="recorder"
+        output="screen" required="$(arg required)">
+    <param name="bag" value="$(arg bag)"/>
+  </node>
 </launch>

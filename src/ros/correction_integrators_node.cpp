@@ -13,11 +13,13 @@ CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
   const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   moments_pub_ = GatedPublisher<CorrectionMoments>(
-      nh_.advertise<CorrectionMoments>(topics::kMoments, queue), moment_subs);
+      nh_.advertise<CorrectionMoments>(topics::kMoments, outQueue(queue)), moment_subs);
   sample_pub_ = GatedPublisher<CorrectionMoments>(
-      nh_.advertise<CorrectionMoments>(topics::kMomentsSample, queue), sample_subs);
+      nh_.advertise<CorrectionMoments>(topics::kMomentsSample, outQueue(queue)), sample_subs);
   angles_sub_ =
       subscribeSteps<PendulumAngles>(topics::kPendulums, &angles_q_, queue, [this] { process(); });
+  gate(&moments_pub_);
+  gate(&sample_pub_);
   finishSetup();
   ROS_INFO("correction_integrators: k = %.6g N m/(rad s), N3 = %.6g N m, N4 = %.6g N m",
            setup_.integrators.k, setup_.integrators.N3, setup_.integrators.N4);

@@ -20,16 +20,23 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
   const int state_subs = params_.integer("state_subscribers", links(known_course ? 2 : 1), 0, 100);
   const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  state_pub_ = GatedPublisher<PlatformState>(nh_.advertise<PlatformState>(topics::kPlatform, queue),
-                                             state_subs);
+  state_pub_ = GatedPublisher<PlatformState>(
+      nh_.advertise<PlatformState>(topics::kPlatform, outQueue(queue)), state_subs);
   sample_pub_ = GatedPublisher<PlatformState>(
-      nh_.advertise<PlatformState>(topics::kPlatformSample, queue), sample_subs);
-  progress_pub_ = nh_.advertise<LoopProgress>(topics::kPlatformProgress, 100);
-  joints_pub_ = nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, 100);
+      nh_.advertise<PlatformState>(topics::kPlatformSample, outQueue(queue)), sample_subs);
+  progress_pub_ = GatedPublisher<LoopProgress>(
+      nh_.advertise<LoopProgress>(topics::kPlatformProgress, outQueue(100)),
+      1);  // only vehicle_motion listens: recorders leave flow control out
+  joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
+      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)), links(0));
   truth_sub_ =
       subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
   moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
                                                    [this] { process(); });
+  gate(&state_pub_);
+  gate(&sample_pub_);
+  gate(&progress_pub_);
+  gate(&joints_pub_);
   finishSetup();
 }
 

@@ -21,7 +21,10 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   progress_interval_ = params_.number("progress_interval", 5.0, 0.0, 1e6);
   exit_on_stall_ = params_.boolean("exit_on_stall", true);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  errors_pub_ = nh_.advertise<NavigationErrors>(topics::kErrors, 100);
+  // vehicle_motion paces on these.
+  errors_pub_ = GatedPublisher<NavigationErrors>(
+      nh_.advertise<NavigationErrors>(topics::kErrors, outQueue(100)), links(1));
+  gate(&errors_pub_);
   auto then = [this] { processSamples(); };
   subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruthSample, &truth_q_, queue, then));
   subs_.push_back(
@@ -32,7 +35,9 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
       subscribeSteps<CorrectionMoments>(topics::kMomentsSample, &moments_q_, queue, then));
   subs_.push_back(subscribeSteps<NavigationSolution>(topics::kNavSample, &nav_q_, queue, then));
   if (scenario_.nav_form == NavForm::kKnownCourse) {
-    course_pub_ = nh_.advertise<PlatformCourse>(topics::kCourse, queue);
+    course_pub_ = GatedPublisher<PlatformCourse>(
+        nh_.advertise<PlatformCourse>(topics::kCourse, outQueue(queue)), links(1));
+    gate(&course_pub_);
     auto course = [this] { processCourse(); };
     subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruth, &course_truth_q_, queue, course));
     subs_.push_back(
@@ -40,8 +45,17 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   }
   if (!output_dir_.empty()) {
     std::filesystem::create_directories(output_dir_);
+    std::filesystem::remove(output_dir_ + "/summary.yaml");  // a stale one is not this run's
     csv_.reset(new ResultsCsv(output_dir_ + "/results.csv"));
   }
+  if (recorder_ > 0)
+    consumer_sub_ = nh_.subscribe<LoopProgress>(
+        topics::kConsumerProgress, 100, [this](const LoopProgress::ConstPtr& m) {
+          const std::lock_guard<std::recursive_mutex> lock(mutex_);
+          int64_t& d = consumer_done_[m->node];
+          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
+          maybeShutdown();
+        });
   watch_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), &NavErrorMonitorNode::onWatch, this);
   finishSetup();
   start_wall_ = last_print_ = ros::WallTime::now();
@@ -137,12 +151,32 @@ void NavErrorMonitorNode::finish(bool interrupted, const std::string& note) {
         "rad, %.1f s wall (%.0fx real time)",
         static_cast<long long>(stats_.samples), stats_.max_pos_error, stats_.max_tilt,
         info.wall_time, info.wall_time > 0 ? stats_.t_end / info.wall_time : 0.0);
-  ros::requestShutdown();
+  finished_wall_ = ros::WallTime::now();
+  maybeShutdown();
+}
+
+// Ends the run once every recorder has acknowledged the last step: leaving earlier would
+// drop what roscpp still holds for them (at most the vehicle's window of messages).
+void NavErrorMonitorNode::maybeShutdown() {
+  if (!finished_ || shutdown_requested_)
+    return;
+  int64_t done = last_step_;
+  for (const auto& kv : consumer_done_)
+    done = std::min(done, kv.second);
+  const bool all = static_cast<int>(consumer_done_.size()) >= recorder_ && done >= last_step_;
+  if (all || (ros::WallTime::now() - finished_wall_).toSec() > 60.0) {
+    if (!all)
+      ROS_ERROR("nav_error_monitor: a recorder did not acknowledge the last step within 60 s");
+    shutdown_requested_ = true;
+    ros::requestShutdown();
+  }
 }
 
 void NavErrorMonitorNode::onWatch(const ros::WallTimerEvent&) {
   const std::lock_guard<std::recursive_mutex> lock(mutex_);
-  if (finished_ || !exit_on_stall_)
+  if (finished_)
+    return maybeShutdown();
+  if (!exit_on_stall_)
     return;
   // After the watchdog's report, end the run with what we have rather than hang.
   const std::string waiting = waitingFor();

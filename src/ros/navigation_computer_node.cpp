@@ -16,15 +16,19 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
   const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   solution_pub_ = GatedPublisher<NavigationSolution>(
-      nh_.advertise<NavigationSolution>(topics::kNav, queue), solution_subs);
+      nh_.advertise<NavigationSolution>(topics::kNav, outQueue(queue)), solution_subs);
   sample_pub_ = GatedPublisher<NavigationSolution>(
-      nh_.advertise<NavigationSolution>(topics::kNavSample, queue), sample_subs);
-  fix_pub_ = nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, 100);
+      nh_.advertise<NavigationSolution>(topics::kNavSample, outQueue(queue)), sample_subs);
+  fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
+      nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, outQueue(100)), links(0));
   moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
                                                    [this] { process(); });
   if (known_course_)
     course_sub_ =
         subscribeSteps<PlatformCourse>(topics::kCourse, &course_q_, queue, [this] { process(); });
+  gate(&solution_pub_);
+  gate(&sample_pub_);
+  gate(&fix_pub_);
   finishSetup();
   publish(nav_.initial());  // t_0: the initial conditions as the computer believes them
 }

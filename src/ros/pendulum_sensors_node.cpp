@@ -17,14 +17,18 @@ PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::N
   const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   angles_pub_ = GatedPublisher<PendulumAngles>(
-      nh_.advertise<PendulumAngles>(topics::kPendulums, queue), angle_subs);
+      nh_.advertise<PendulumAngles>(topics::kPendulums, outQueue(queue)), angle_subs);
   sample_pub_ = GatedPublisher<PendulumAngles>(
-      nh_.advertise<PendulumAngles>(topics::kPendulumsSample, queue), sample_subs);
-  joints_pub_ = nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, 100);
+      nh_.advertise<PendulumAngles>(topics::kPendulumsSample, outQueue(queue)), sample_subs);
+  joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
+      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)), links(0));
   truth_sub_ =
       subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
   platform_sub_ =
       subscribeSteps<PlatformState>(topics::kPlatform, &platform_q_, queue, [this] { process(); });
+  gate(&angles_pub_);
+  gate(&sample_pub_);
+  gate(&joints_pub_);
   finishSetup();
 }
 

@@ -1,9 +1,76 @@
 #include "free_azimuth_ins/ros/suite_node.h"
 
+#include <ros/callback_queue.h>
+
 #include "free_azimuth_ins/scenario_yaml.h"
 
 namespace free_azimuth_ins {
 namespace ros_io {
+
+namespace {
+ChainedCallbackQueue* g_chain = nullptr;
+
+// Runs the chain from the spinner when a message came from another thread.
+class DrainCallback : public ros::CallbackInterface {
+ public:
+  explicit DrainCallback(ChainedCallbackQueue* q) : q_(q) {}
+  CallResult call() override {
+    q_->drain();
+    return Success;
+  }
+
+ private:
+  ChainedCallbackQueue* q_;
+};
+}  // namespace
+
+ChainedCallbackQueue::ChainedCallbackQueue() : owner_(std::this_thread::get_id()) {}
+
+ChainedCallbackQueue* ChainedCallbackQueue::instance() {
+  return g_chain;
+}
+void ChainedCallbackQueue::install(ChainedCallbackQueue* q) {
+  g_chain = q;
+}
+
+void ChainedCallbackQueue::addCallback(const ros::CallbackInterfacePtr& callback, uint64_t) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    pending_.push_back(callback);
+  }
+  // A message from outside the process arrives in roscpp's network thread: let the spinner
+  // (the owning thread) run it.
+  if (std::this_thread::get_id() != owner_)
+    ros::getGlobalCallbackQueue()->addCallback(boost::make_shared<DrainCallback>(this));
+}
+
+void ChainedCallbackQueue::drain() {
+  if (std::this_thread::get_id() != owner_ || draining_)
+    return;
+  draining_ = true;
+  struct Reset {
+    bool* f;
+    ~Reset() { *f = false; }
+  } reset{&draining_};
+  for (;;) {
+    ros::CallbackInterfacePtr cb;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (pending_.empty())
+        break;
+      cb = pending_.front();
+      pending_.pop_front();
+    }
+    try {
+      if (cb->call() == ros::CallbackInterface::TryAgain) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        pending_.push_back(cb);
+      }
+    } catch (const std::exception& e) {
+      ROS_ERROR("free_azimuth_ins: a callback failed: %s", e.what());
+    }
+  }
+}
 
 SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), params_(pnh) {
@@ -20,22 +87,37 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   ros::param::get(topics::kRealtimeParam, realtime_factor_);
   requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
   input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;
-  bool recording = false;
-  ros::param::get(topics::kRecordingParam, recording);
-  recorder_ = recording ? 1 : 0;
+  // /free_azimuth_ins/recording: true (one recorder) or the number of external consumers.
+  XmlRpc::XmlRpcValue rec;
+  if (ros::param::get(topics::kRecordingParam, rec)) {
+    if (rec.getType() == XmlRpc::XmlRpcValue::TypeBoolean)
+      recorder_ = static_cast<bool>(rec) ? 1 : 0;
+    else if (rec.getType() == XmlRpc::XmlRpcValue::TypeInt && static_cast<int>(rec) >= 0 &&
+             static_cast<int>(rec) <= 10)
+      recorder_ = static_cast<int>(rec);
+    else
+      throw ConfigError(topics::kRecordingParam, rec.toXml(),
+                        "must be true, false or a number of consumers in [0, 10]");
+  }
   ros::param::get(topics::kComposedParam, composed_);
   // The loop's data callbacks run at once where the message arrives (see lockstep.h): in the
   // composed process the publisher's call, in a separate one roscpp's network thread.
   static ImmediateCallbackQueue immediate;
-  if (params_.boolean("immediate_delivery", true))
-    data_queue_ = &immediate;
-  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  if (params_.boolean("immediate_delivery", true)) {
+    if (!composed_)
+      data_queue_ = &immediate;
+    else if (ChainedCallbackQueue::instance())
+      data_queue_ = ChainedCallbackQueue::instance();
+  }
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", outQueue(10));
   progress_wall_ = ros::WallTime::now();
 }
 
 void SuiteNode::finishSetup() {
   params_.finish();
   health_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &SuiteNode::onHealthTimer, this);
+  if (!gates_.empty())
+    gate_timer_ = nh_.createWallTimer(ros::WallDuration(0.005), &SuiteNode::onGateTimer, this);
 }
 
 void SuiteNode::reject(const std::string& why) {
@@ -74,6 +156,15 @@ std::string SuiteNode::publisherNote(const ros::Subscriber& s) {
   if (n == 0)
     return " -- nothing publishes " + s.getTopic() + " any more (its node is gone or never came)";
   return " (" + std::to_string(n) + " publisher" + (n > 1 ? "s" : "") + " connected)";
+}
+
+void SuiteNode::onGateTimer(const ros::WallTimerEvent&) {
+  const std::lock_guard<std::recursive_mutex> lock(mutex_);
+  bool all_open = true;
+  for (const auto& g : gates_)
+    all_open = g() && all_open;
+  if (all_open)
+    gate_timer_.stop();
 }
 
 void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {

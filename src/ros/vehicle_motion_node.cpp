@@ -24,12 +24,13 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
   earth_frame_ = params_.text("earth_frame", "earth");
   fix_frame_ = params_.text("fix_frame", "base_link");
   const int queue = static_cast<int>(window_ + 16);
-  truth_pub_ =
-      GatedPublisher<VehicleTruth>(nh_.advertise<VehicleTruth>(topics::kTruth, queue), truth_subs);
+  truth_pub_ = GatedPublisher<VehicleTruth>(
+      nh_.advertise<VehicleTruth>(topics::kTruth, outQueue(queue)), truth_subs);
   sample_pub_ = GatedPublisher<VehicleTruth>(
-      nh_.advertise<VehicleTruth>(topics::kTruthSample, queue), sample_subs);
-  fix_pub_ = nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, 100);
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+      nh_.advertise<VehicleTruth>(topics::kTruthSample, outQueue(queue)), sample_subs);
+  fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
+      nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, outQueue(100)), links(0));
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", outQueue(10));
   // The monitor acknowledges output samples: let the vehicle run two samples ahead of it.
   monitor_window_ = 2 * samples_.stride + window_;
   progress_sub_ = nh_.subscribe<LoopProgress>(
@@ -46,8 +47,19 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
         pump();
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  if (recorder_ > 0)
+    consumer_sub_ = nh_.subscribe<LoopProgress>(
+        topics::kConsumerProgress, 100,
+        [this](const LoopProgress::ConstPtr& m) {
+          int64_t& d = consumer_done_[m->node];
+          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
+          pump();
+        },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   pump_timer_ =
       nh_.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { pump(); });
+  gate(&sample_pub_);
+  gate(&fix_pub_);
   finishSetup();
   ROS_INFO("vehicle_motion: %s, %lld steps of %.6g s%s", vehicle_.route().describe().c_str(),
            static_cast<long long>(last_step_), setup_.h,
@@ -108,6 +120,15 @@ void VehicleMotionNode::publishStep(int64_t k) {
   progressed(k);
 }
 
+int64_t VehicleMotionNode::consumersDone() const {
+  if (static_cast<int>(consumer_done_.size()) < recorder_)
+    return -1;  // not all heard from
+  int64_t m = last_step_;
+  for (const auto& kv : consumer_done_)
+    m = std::min(m, kv.second);
+  return m;
+}
+
 std::string VehicleMotionNode::waitingFor() const {
   if (!truth_pub_.open())
     return "subscribers on " + truth_pub_.topic() + ": " +
@@ -120,6 +141,10 @@ std::string VehicleMotionNode::waitingFor() const {
   if (pace_plant_ && next_ > plant_done_ + window_)
     return "gyro_platform's progress past step " + std::to_string(plant_done_) + " on " +
            progress_sub_.getTopic() + publisherNote(progress_sub_);
+  if (recorder_ > 0 && next_ > consumersDone() + window_)
+    return std::to_string(recorder_) + " recorder(s) acknowledging past step " +
+           std::to_string(consumersDone()) + " on " + consumer_sub_.getTopic() +
+           publisherNote(consumer_sub_);
   if (pace_monitor_ && next_ > monitor_done_ + monitor_window_)
     return "nav_error_monitor's errors past step " + std::to_string(monitor_done_) + " on " +
            errors_sub_.getTopic() + publisherNote(errors_sub_);

@@ -29,7 +29,8 @@ class GyroPlatformNode : public SuiteNode {
   StepQueue<CorrectionStep> moments_q_;
   ros::Subscriber truth_sub_, moments_sub_;
   GatedPublisher<PlatformState> state_pub_, sample_pub_;
-  ros::Publisher progress_pub_, joints_pub_;
+  GatedPublisher<LoopProgress> progress_pub_;
+  GatedPublisher<sensor_msgs::JointState> joints_pub_;
   int64_t k_ = 0;
   bool output_done_ = false;
   int progress_every_ = 50;

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include <ros/callback_queue_interface.h>
@@ -71,6 +73,40 @@ class StepQueue {
   std::deque<std::pair<int64_t, T>> q_;
 };
 
+// The loop's data callbacks without roscpp's queue hand-off (about 0.8 us a delivery):
+//  - separate processes: ImmediateCallbackQueue runs each callback at once in roscpp's network
+//    thread, which delivers the message (that thread is the only one running them);
+//  - the composed process: ChainedCallbackQueue collects the callbacks a publish call triggers
+//    and runs them right after that call returns, in the publishing thread. Running them inside
+//    the call would nest publishes under roscpp's publication locks and can deadlock against
+//    its network thread when a new connection arrives.
+// Each node's process() is guarded against re-entry. Results depend only on step numbers.
+class ImmediateCallbackQueue : public ros::CallbackQueueInterface {
+ public:
+  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t /*owner_id*/) override {
+    callback->call();
+  }
+  void removeByID(uint64_t /*owner_id*/) override {}
+};
+
+class ChainedCallbackQueue : public ros::CallbackQueueInterface {
+ public:
+  ChainedCallbackQueue();
+  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t owner_id) override;
+  void removeByID(uint64_t /*owner_id*/) override {}
+  // Runs the collected callbacks (and those they cause), unless already running them.
+  void drain();
+  // The process's chain, if the composed suite set one up.
+  static ChainedCallbackQueue* instance();
+  static void install(ChainedCallbackQueue* q);
+
+ private:
+  std::mutex mutex_;
+  std::deque<ros::CallbackInterfacePtr> pending_;
+  bool draining_ = false;
+  std::thread::id owner_;
+};
+
 // Holds messages until the topic has at least `min_subscribers`, so that nothing published
 // while the graph is still connecting is lost; then publishes in order.
 template <class M>
@@ -86,14 +122,17 @@ class GatedPublisher {
       return;
     }
     pub_.publish(m);
+    if (ChainedCallbackQueue* chain = ChainedCallbackQueue::instance())
+      chain->drain();
   }
   // Publishes what is held once enough subscribers are connected; true when open.
   bool flush() {
     if (!open_ && static_cast<int>(pub_.getNumSubscribers()) >= min_) {
       open_ = true;
-      for (const auto& m : held_)
-        pub_.publish(m);
-      held_.clear();
+      std::deque<boost::shared_ptr<M>> held;
+      held.swap(held_);
+      for (const auto& m : held)
+        publish(m);  // with the chain's callbacks run after each
     }
     return open_;
   }
@@ -108,19 +147,6 @@ class GatedPublisher {
   int min_ = 0;
   bool open_ = false;
   std::deque<boost::shared_ptr<M>> held_;
-};
-
-// In the composed process, the loop's data topics use this "queue": it runs each callback at
-// once, in the publishing thread, so that a message costs a function call instead of a queue
-// hand-off (measured: about 0.8 us a delivery through roscpp's callback queue). Each node's
-// process() is guarded against re-entry: a message that arrives while the node is busy is
-// stored and taken by the running loop. Results depend only on step numbers, not on this.
-class ImmediateCallbackQueue : public ros::CallbackQueueInterface {
- public:
-  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t /*owner_id*/) override {
-    callback->call();
-  }
-  void removeByID(uint64_t /*owner_id*/) override {}
 };
 
 // Re-entry guard for a node's process().

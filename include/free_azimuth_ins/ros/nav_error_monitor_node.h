@@ -5,6 +5,7 @@
 // over every step (the course "known from elsewhere").
 #pragma once
 
+#include <map>
 #include <memory>
 
 #include "free_azimuth_ins/error_monitor.h"
@@ -37,7 +38,13 @@ class NavErrorMonitorNode : public SuiteNode {
   StepQueue<TruthStep> course_truth_q_;
   StepQueue<PlatformStep> course_platform_q_;
   std::vector<ros::Subscriber> subs_;
-  ros::Publisher errors_pub_, course_pub_;
+  ros::Subscriber consumer_sub_;
+  std::map<std::string, int64_t> consumer_done_;
+  bool shutdown_requested_ = false;
+  ros::WallTime finished_wall_;
+  void maybeShutdown();
+  GatedPublisher<NavigationErrors> errors_pub_;
+  GatedPublisher<PlatformCourse> course_pub_;
   ros::WallTimer watch_timer_;
   std::unique_ptr<ResultsCsv> csv_;
   std::string output_dir_;

@@ -29,7 +29,7 @@ class NavigationComputerNode : public SuiteNode {
   StepQueue<CourseStep> course_q_;
   ros::Subscriber moments_sub_, course_sub_;
   GatedPublisher<NavigationSolution> solution_pub_, sample_pub_;
-  ros::Publisher fix_pub_;
+  GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   int64_t published_ = -1;
   std::string earth_frame_, fix_frame_;
 };

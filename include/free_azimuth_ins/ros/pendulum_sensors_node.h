@@ -25,7 +25,7 @@ class PendulumSensorsNode : public SuiteNode {
   StepQueue<PlatformStep> platform_q_;
   ros::Subscriber truth_sub_, platform_sub_;
   GatedPublisher<PendulumAngles> angles_pub_, sample_pub_;
-  ros::Publisher joints_pub_;
+  GatedPublisher<sensor_msgs::JointState> joints_pub_;
   int64_t k_ = 0, joint_stride_ = 1;
   std::string prefix_, platform_frame_;
 };

@@ -7,6 +7,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
@@ -42,6 +43,8 @@ constexpr const char* kScenarioParam = "/free_azimuth_ins/scenario";
 constexpr const char* kRealtimeParam = "/free_azimuth_ins/realtime_factor";
 constexpr const char* kRecordingParam = "/free_azimuth_ins/recording";
 constexpr const char* kComposedParam = "/free_azimuth_ins/composed";  // set by composed_suite
+// External consumers (a recorder, a test) acknowledge the steps they have (LoopProgress).
+constexpr const char* kConsumerProgress = "/free_azimuth_ins/consumer_progress";
 }  // namespace topics
 
 class SuiteNode {
@@ -59,6 +62,12 @@ class SuiteNode {
  protected:
   // Called after the subclass read its own parameters: reports unknown ones, starts timers.
   void finishSetup();
+  // Registers a gated publisher: held messages go out as soon as its subscribers connect
+  // (checked every few milliseconds until every gate of the node is open).
+  template <class M>
+  void gate(GatedPublisher<M>* g) {
+    gates_.push_back([g] { return g->flush(); });
+  }
   // The input this node waits for ("" if none), for the watchdog and diagnostics.
   virtual std::string waitingFor() const = 0;
   // A rejected message (non-finite value, out of sequence): counted and reported, not used.
@@ -109,8 +118,8 @@ class SuiteNode {
   double startup_timeout_ = 60.0;  // the same before the first message (nodes coming up)
   double realtime_factor_ = 0.0;   // suite-wide pacing (0: as fast as possible)
   double input_gap_ = 0.0;         // wall time between this node's inputs when paced
-  int recorder_ = 0;               // 1 when rosbag records the run: one more subscriber
-  bool composed_ = false;          // all nodes in one process
+  int recorder_ = 0;  // external consumers (recorders): each one more subscriber on every topic
+  bool composed_ = false;  // all nodes in one process
   // Where the loop's data callbacks run: in the composed process, at once (see lockstep.h).
   ros::CallbackQueueInterface* data_queue_ = nullptr;
   bool busy_ = false;  // process() is running (re-entry guard)
@@ -120,6 +129,10 @@ class SuiteNode {
   mutable std::recursive_mutex mutex_;
   // Subscriber links a topic needs before its first message goes out: roscpp counts one link
   // per subscribing process, so in the composed process all consumers make a single link.
+  // A publisher's outgoing queue: bounded by the lockstep normally; unbounded (0, in roscpp)
+  // when the run is recorded, because a recorder sends no acknowledgements to pace on and
+  // roscpp would otherwise drop its oldest messages -- recorded data must not be lost.
+  int outQueue(int normal) const { return recorder_ ? 0 : normal; }
   int links(int consumers) const {
     return (composed_ ? std::min(consumers, 1) : consumers) + recorder_;
   }
@@ -129,6 +142,9 @@ class SuiteNode {
 
  private:
   void onHealthTimer(const ros::WallTimerEvent&);
+  void onGateTimer(const ros::WallTimerEvent&);
+  std::vector<std::function<bool()>> gates_;
+  ros::WallTimer gate_timer_;
 
   ros::Publisher diag_pub_;
   ros::WallTimer health_timer_;

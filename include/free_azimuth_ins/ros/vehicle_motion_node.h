@@ -3,6 +3,8 @@
 // monitor's progress, optionally at a real-time factor; publishes /clock (simulated time).
 #pragma once
 
+#include <map>
+
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/NavSatFix.h>
 
@@ -27,8 +29,11 @@ class VehicleMotionNode : public SuiteNode {
 
   VehicleMotion vehicle_;
   GatedPublisher<VehicleTruth> truth_pub_, sample_pub_;
-  ros::Publisher fix_pub_, clock_pub_;
-  ros::Subscriber progress_sub_, errors_sub_;
+  GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
+  ros::Publisher clock_pub_;
+  ros::Subscriber progress_sub_, errors_sub_, consumer_sub_;
+  std::map<std::string, int64_t> consumer_done_;  // external consumers' acknowledged steps
+  int64_t consumersDone() const;
   ros::WallTimer pump_timer_;
   int64_t next_ = 0, plant_done_ = -1, monitor_done_ = -1;
   int64_t window_ = 200, monitor_window_ = 0;
