@@ -131,7 +131,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # rostests: the node suite, each with its own master (rostest starts one on a free port).
   find_package(rostest REQUIRED)
-  foreach(t suite_composed suite_separate node_faults)
+  foreach(t suite_composed suite_separate node_faults)  # (each registered if present)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
       add_rostest(test/rostest/${t}.test)
     endif()

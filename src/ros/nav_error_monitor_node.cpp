@@ -196,19 +196,26 @@ std::string NavErrorMonitorNode::waitingFor() const {
   if (finished_ || next_sample_ < 0)
     return "";
   const int64_t k = next_sample_;
-  auto need = [&](bool have, size_t i, const std::string& from) -> std::string {
-    return have ? ""
-                : "step " + std::to_string(k) + " on " + subs_[i].getTopic() + " (" + from + ")" +
-                      publisherNote(subs_[i]);
-  };
-  for (const std::string& w :
-       {need(truth_q_.has(k), 0, "vehicle_motion"), need(platform_q_.has(k), 1, "gyro_platform"),
-        need(pendulum_q_.has(k), 2, "pendulum_sensors"),
-        need(moments_q_.has(k), 3, "correction_integrators"),
-        need(nav_q_.has(k), 4, "navigation_computer")})
-    if (!w.empty())
-      return w;
-  return "";
+  const bool have[5] = {truth_q_.has(k), platform_q_.has(k), pendulum_q_.has(k), moments_q_.has(k),
+                        nav_q_.has(k)};
+  const char* from[5] = {"vehicle_motion", "gyro_platform", "pendulum_sensors",
+                         "correction_integrators", "navigation_computer"};
+  // A missing input whose publisher is gone names the node that stopped the loop; the others
+  // are only waiting behind it.
+  std::string first;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < 5; ++i) {
+      if (have[i] || (pass == 0 && subs_[i].getNumPublishers() > 0))
+        continue;
+      const std::string w = "step " + std::to_string(k) + " on " + subs_[i].getTopic() + " (" +
+                            from[i] + ")" + publisherNote(subs_[i]);
+      if (pass == 0)
+        return w;
+      if (first.empty())
+        first = w;
+    }
+  }
+  return first;
 }
 
 }  // namespace ros_io
