@@ -102,6 +102,8 @@ target_link_libraries(composed_suite free_azimuth_ins_ros)
 # Benchmarks (print figures; not part of the test run).
 add_executable(benchmark_loop test/benchmarks/benchmark_loop.cpp)
 target_link_libraries(benchmark_loop free_azimuth_ins_config)
+add_executable(topic_latency test/benchmarks/topic_latency.cpp)
+target_link_libraries(topic_latency free_azimuth_ins_ros)
 
 # ---------------------------------------------------------------------------------------------
 # Tests: gtests of the library without a roscore.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: set up (packages, build), then run the default scenario headless and write its
-# results. Usage: scripts/run_main.sh [scenario.yaml] [output dir]
+# The main job: set up (packages, build), run the default scenario headless through the ROS
+# node suite (composed: one process, its own master) and write its results and a report.
+# Usage: scripts/run_main.sh [scenario.yaml] [output dir]
 #   default: config/scenarios/ship_45N_turns.yaml into out/ship_45N_turns/
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,5 +14,6 @@ set +u
 # shellcheck disable=SC1091
 source build/devel/setup.bash
 set -u
-build/devel/lib/free_azimuth_ins/simulate "$scenario" --output "$out"
-echo "main job: results in $out (results.csv, summary.yaml)"
+scripts/simulate "$scenario" --output "$out"
+/usr/bin/python3 scripts/report.py "$out" --output "$out/report" --scenario-yaml "$scenario"
+echo "main job: results in $out (results.csv, summary.yaml) and $out/report (summary.md, plots)"

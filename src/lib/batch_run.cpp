@@ -27,9 +27,11 @@ RunStats runBatch(const Scenario& sc, const BatchOptions& opt, SummaryInfo* info
       break;
     }
     const LoopSample& s = loop.step();
-    stats.add(s.errors, s.nav, s.platform);
-    if (k % every == 0 || k == n)
+    info->loop_steps = k + 1;
+    if (k % every == 0 || k == n) {  // the summary is over the rows, as the ROS monitor's
+      stats.add(s.errors, s.nav, s.platform);
       csv.write(makeRow(s));
+    }
     if (opt.progress_interval > 0 && (k & 1023) == 0) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_print).count() >= opt.progress_interval) {

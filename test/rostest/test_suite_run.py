@@ -178,6 +178,10 @@ class SuiteRunTest(unittest.TestCase):
         self.assertTrue(util.same_file(os.path.join(lib, "results.csv"),
                                        os.path.join(self.out, "results.csv")),
                         "results.csv of the %s suite differs from the library's" % self.mode)
+        ours, theirs = self.summary, util.read_summary(os.path.join(lib, "summary.yaml"))
+        for k in ("steps", "samples", "max_position_error_m", "final_position_error_m",
+                  "max_tilt_rad", "max_azimuth_error_rad", "nav_invalid_samples"):
+            self.assertEqual(ours[k], theirs[k], "summary.yaml %s" % k)
 
 
 if __name__ == "__main__":
