@@ -40,4 +40,11 @@ if [ ! -f build/CMakeCache.txt ]; then
 fi
 make -C build -j"$(nproc)" --no-print-directory > build.log 2>&1 \
   || { tail -50 build.log; echo "setup: build failed (log: build.log)" >&2; exit 1; }
+# catkin puts the devel space's Python path (the generated messages) into the environment that
+# `make run_tests` uses only if it existed when cmake ran: after the first build, configure
+# once more so that the rostests' Python nodes can import free_azimuth_ins.msg.
+if ! grep -q "devel/lib/python3/dist-packages" build/catkin_generated/setup_cached.sh; then
+  cmake -S . -B build -DPYTHON_EXECUTABLE=/usr/bin/python3 >> build.log 2>&1 \
+    || { tail -50 build.log; echo "setup: cmake failed (log: build.log)" >&2; exit 1; }
+fi
 echo "setup: built into ./build"

@@ -115,7 +115,7 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
 
 void SuiteNode::finishSetup() {
   params_.finish();
-  health_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &SuiteNode::onHealthTimer, this);
+  health_timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &SuiteNode::onHealthTimer, this);
   if (!gates_.empty())
     gate_timer_ = nh_.createWallTimer(ros::WallDuration(0.005), &SuiteNode::onGateTimer, this);
 }
