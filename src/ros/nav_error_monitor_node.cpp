@@ -111,7 +111,7 @@ void NavErrorMonitorNode::processSamples() {
 }
 
 void NavErrorMonitorNode::processCourse() {
-  const Busy busy(&busy_);
+  const Busy busy(&course_busy_);  // its own guard: it can be reached from processSamples()
   if (!busy.entered())
     return;  // the running loop takes what has arrived
   while (next_course_ >= 0 && course_truth_q_.has(next_course_) &&

@@ -66,6 +66,11 @@ class SuiteRunTest(unittest.TestCase):
             "nav_sample": Topic("/nav/solution_sample", NavigationSolution),
             "errors": Topic("/monitor/errors", NavigationErrors),
         }
+        import yaml
+        if yaml.safe_load(open(cls.scenario)).get("navigation", {}).get("form") == \
+                "known_course":
+            from free_azimuth_ins.msg import PlatformCourse
+            cls.topics["course"] = Topic("/monitor/course", PlatformCourse)
         cls.joints, cls.fixes, cls.diag = [], [], []
         rospy.Subscriber("/joint_states", JointState, lambda m: cls.joints.append(m))
         rospy.Subscriber("/nav/fix", NavSatFix, lambda m: cls.fixes.append(m))
@@ -150,8 +155,9 @@ class SuiteRunTest(unittest.TestCase):
 
     def test_every_step_topics(self):
         every = list(range(self.last_step + 1))
-        for key in ("truth", "platform", "angles", "moments", "nav"):
-            self.check_sequence(key, every)
+        for key in ("truth", "platform", "angles", "moments", "nav", "course"):
+            if key in self.topics:
+                self.check_sequence(key, every)
 
     def test_sample_topics(self):
         for key in ("truth_sample", "platform_sample", "angles_sample", "moments_sample",

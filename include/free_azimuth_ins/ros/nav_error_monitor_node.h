@@ -41,6 +41,7 @@ class NavErrorMonitorNode : public SuiteNode {
   ros::Subscriber consumer_sub_;
   std::map<std::string, int64_t> consumer_done_;
   bool shutdown_requested_ = false;
+  bool course_busy_ = false;
   ros::WallTime finished_wall_;
   void maybeShutdown();
   GatedPublisher<NavigationErrors> errors_pub_;
