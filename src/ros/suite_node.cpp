@@ -84,6 +84,7 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
       last_step_, 0};
   stall_timeout_ = params_.number("stall_timeout", 5.0, 0.1, 3600.0);
   startup_timeout_ = params_.number("startup_timeout", 60.0, 0.1, 3600.0);
+  exit_when_done_ = params_.boolean("exit_when_done", false);
   ros::param::get(topics::kRealtimeParam, realtime_factor_);
   requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
   input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;
@@ -115,6 +116,13 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
 
 void SuiteNode::finishSetup() {
   params_.finish();
+  if (exit_when_done_ && recorder_ > 0)
+    consumer_acks_ = nh_.subscribe<LoopProgress>(
+        topics::kConsumerProgress, 100, [this](const LoopProgress::ConstPtr& m) {
+          const std::lock_guard<std::recursive_mutex> lock(mutex_);
+          int64_t& d = acked_[m->node];
+          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
+        });
   health_timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &SuiteNode::onHealthTimer, this);
   if (!gates_.empty())
     gate_timer_ = nh_.createWallTimer(ros::WallDuration(0.005), &SuiteNode::onGateTimer, this);
@@ -169,6 +177,19 @@ void SuiteNode::onGateTimer(const ros::WallTimerEvent&) {
 
 void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
   const std::lock_guard<std::recursive_mutex> lock(mutex_);
+  if (exit_when_done_ && done() && !failed_) {
+    // Leave once the consumers have everything (or, with none, after a moment for the last
+    // messages to go out): leaving at once would drop what roscpp still holds for them.
+    if (done_since_.isZero()) done_since_ = ros::WallTime::now();
+    int64_t acked = last_step_;
+    for (const auto& kv : acked_) acked = std::min(acked, kv.second);
+    const bool all = static_cast<int>(acked_.size()) >= recorder_ && acked >= last_step_;
+    if ((recorder_ == 0 && (ros::WallTime::now() - done_since_).toSec() > 0.5) ||
+        (recorder_ > 0 && all)) {
+      ROS_INFO("%s: done", name_.c_str());
+      ros::requestShutdown();
+    }
+  }
   const std::string waiting = done() ? "" : waitingFor();
   const double idle = (ros::WallTime::now() - progress_wall_).toSec();
   const bool stalled = !waiting.empty() && idle > stallTimeout();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -136,6 +137,7 @@ class SuiteNode {
   int links(int consumers) const {
     return (composed_ ? std::min(consumers, 1) : consumers) + recorder_;
   }
+  bool exit_when_done_ = false;    // replays: stop once done (and acknowledged, if consumed)
   double stallTimeout() const {
     return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
   }
@@ -144,6 +146,9 @@ class SuiteNode {
   void onHealthTimer(const ros::WallTimerEvent&);
   void onGateTimer(const ros::WallTimerEvent&);
   std::vector<std::function<bool()>> gates_;
+  ros::Subscriber consumer_acks_;
+  std::map<std::string, int64_t> acked_;
+  ros::WallTime done_since_;
   ros::WallTimer gate_timer_;
 
   ros::Publisher diag_pub_;

@@ -1,0 +1,66 @@
+<!-- Re-runs one block of the scheme on the inputs recorded in a bag (simulate with record):
+  roslaunch free_azimuth_ins replay.launch bag:=<run.bag> [node:=navigation_computer]
+            [scenario:=<bag>.scenario.yaml] [rate:=0]
+  rosbag play publishes the block's recorded inputs (with the simulated clock); the block runs in
+  the namespace /replay, so its outputs (e.g. /replay/nav/solution) stand beside the recorded
+  ones (/nav/solution) and can be compared; every block computes by step number, so it
+  reproduces the recorded outputs bit for bit. rate: 0 plays as fast as possible.
+  node: navigation_computer | correction_integrators | pendulum_sensors | gyro_platform -->
+<launch>
+  <arg name="bag"/>
+  <arg name="node" default="navigation_computer"/>
+  <arg name="scenario" default="$(arg bag).scenario.yaml"/>
+  <arg name="rate" default="0"/>
+  <!-- Number of consumers of the replayed block's outputs that acknowledge (tests). -->
+  <arg name="consumers" default="0"/>
+  <!-- The delay (-d 1): rosbag play can drop its first message even when it waits for the
+       subscribers; give the connection a second. -->
+  <arg name="play_args" value="--clock --queue=0 --wait-for-subscribers -d 1 -q"/>
+  <!-- Only the topics the block reads: rosbag play waits for a subscriber on each. -->
+  <arg name="topics" value="$(eval {'navigation_computer': '/integrators/moments /monitor/course',
+                                    'correction_integrators': '/pendulums/angles',
+                                    'pendulum_sensors': '/vehicle/truth /platform/state',
+                                    'gyro_platform': '/vehicle/truth /integrators/moments'}[node])"/>
+  <arg name="speed" value="$(eval '--immediate' if float(arg('rate')) == 0 else '-r ' + arg('rate'))"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
+  <param name="/free_azimuth_ins/recording" value="$(arg consumers)" type="int"/>
+
+  <group ns="replay">
+    <node if="$(eval node == 'navigation_computer')" pkg="free_azimuth_ins"
+          type="navigation_computer" name="navigation_computer" output="screen" required="true">
+      <remap from="integrators/moments" to="/integrators/moments"/>
+      <remap from="monitor/course" to="/monitor/course"/>
+      <param name="sample_subscribers" value="0"/>
+      <param name="exit_when_done" value="true"/>
+    </node>
+    <node if="$(eval node == 'correction_integrators')" pkg="free_azimuth_ins"
+          type="correction_integrators" name="correction_integrators" output="screen"
+          required="true">
+      <remap from="pendulums/angles" to="/pendulums/angles"/>
+      <param name="sample_subscribers" value="0"/>
+      <param name="exit_when_done" value="true"/>
+      <param name="moments_subscribers" value="$(arg consumers)"/>
+    </node>
+    <node if="$(eval node == 'pendulum_sensors')" pkg="free_azimuth_ins" type="pendulum_sensors"
+          name="pendulum_sensors" output="screen" required="true">
+      <remap from="vehicle/truth" to="/vehicle/truth"/>
+      <remap from="platform/state" to="/platform/state"/>
+      <param name="sample_subscribers" value="0"/>
+      <param name="exit_when_done" value="true"/>
+      <param name="angles_subscribers" value="$(arg consumers)"/>
+    </node>
+    <node if="$(eval node == 'gyro_platform')" pkg="free_azimuth_ins" type="gyro_platform"
+          name="gyro_platform" output="screen" required="true">
+      <remap from="vehicle/truth" to="/vehicle/truth"/>
+      <remap from="integrators/moments" to="/integrators/moments"/>
+      <param name="sample_subscribers" value="0"/>
+      <param name="exit_when_done" value="true"/>
+      <param name="state_subscribers" value="$(arg consumers)"/>
+    </node>
+  </group>
+
+  <node pkg="rosbag" type="play" name="player" output="screen"
+        args="$(arg play_args) $(arg speed) $(arg bag) --topics $(arg topics)"/>
+</launch>
