@@ -13,6 +13,8 @@
   <arg name="realtime_factor" default="0"/>
   <arg name="output_dir" default=""/>
   <arg name="bag" default="$(arg output_dir)/run.bag"/>
+  <!-- A YAML list, e.g. "[/integrators/moments, /nav/solution]": record only these. -->
+  <arg name="record_topics" default=""/>
   <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
   <arg name="required" default="true"/>
 
@@ -20,6 +22,8 @@
   <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
   <param name="/free_azimuth_ins/realtime_factor" value="$(arg realtime_factor)" type="double"/>
   <param name="/free_azimuth_ins/recording" value="$(arg record)"/>
+  <rosparam if="$(eval record_topics != '')" param="/free_azimuth_ins/recorded_topics"
+            subst_value="true">$(arg record_topics)</rosparam>
   <param name="/nav_error_monitor/output_dir" value="$(arg output_dir)"/>
 
   <node if="$(arg composed)" pkg="free_azimuth_ins" type="composed_suite"
@@ -41,5 +45,6 @@
   <node if="$(arg record)" pkg="free_azimuth_ins" type="record_run" name="recorder"
         output="screen" required="$(arg required)">
     <param name="bag" value="$(arg bag)"/>
+    <rosparam if="$(eval record_topics != '')" param="topics" subst_value="true">$(arg record_topics)</rosparam>
   </node>
 </launch>

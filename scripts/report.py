@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Plots and a markdown summary for one free_azimuth_ins run.
 
-    report.py <results.csv | run_dir> --output <dir> [--scenario-yaml <file>] [--title ...]
+    report.py <results.csv | run_dir | run.bag> --output <dir> [--scenario-yaml <file>]
+              [--title ...]
 
 Reads results.csv (and summary.yaml beside it, when present) as written by
-`simulate ... --output <run_dir>` and writes into <dir>:
+`simulate ... --output <run_dir>`, or the run's bag (`--record`), and writes into <dir>:
 
     position_error.png  position error (m) vs time (h), log scale when it spans decades
     tilt.png            platform tilt alpha, beta and total tilt (rad) vs time
@@ -20,9 +21,12 @@ and exit with status 1. PNGs carry no timestamp or version metadata, so equal in
 byte-identical files.
 
 Input sources: load_input() dispatches on the path. results.csv (or a run directory) goes to
-load_csv(); a *.bag goes to load_bag(), which is a stub until the bag message type exists.
-Both return the same plain column dict {name: 1-D float numpy array}, checked by
-validate_columns().
+load_csv(); a *.bag (a run recorded with `simulate ... --record`, scripts/record_run) goes to
+load_bag(), which joins the run's sample topics on the step number into the columns of
+results.csv, in its units. Both return the same plain column dict {name: 1-D float numpy
+array}, checked by validate_columns(); summary.yaml beside either file is read when present.
+The bag needs rosbag (Debian's python3-rosbag), imported only for bags; the messages are decoded
+from the definitions stored in the bag, so the package's generated messages are not needed.
 """
 
 import argparse
@@ -82,7 +86,7 @@ class ReportError(Exception):
 
 
 class BagInputUnavailable(ReportError):
-    """Raised by load_bag() until the bag message type is defined."""
+    """Raised by load_bag() when rosbag cannot be imported (python3-rosbag not installed)."""
 
 
 # --------------------------------------------------------------------------------------------
@@ -151,19 +155,117 @@ def load_csv(path):
     return cols
 
 
-def load_bag(path, topic=None):
-    """Future: read a rosbag of run samples into the same column dict as load_csv().
+RAD2DEG = 180.0 / math.pi  # the simulator's kRad2Deg (results.cpp): the same double
 
-    Contract for the implementation: import rosbag lazily here (so the CSV path needs no ROS),
-    read `topic` (one message per output sample, message type still to be defined in msg/),
-    and return {column: 1-D float numpy array} with at least REQUIRED_COLUMNS, then let
-    load_input() pass it through validate_columns() like a CSV. Until then this raises, and
-    there is deliberately no fallback to any other input.
+# The topics of a run's bag that make the rows of results.csv, one message per output sample
+# (scripts/record_run records them): topic -> message type.
+BAG_TOPICS = {
+    "/monitor/errors": "free_azimuth_ins/NavigationErrors",
+    "/nav/solution_sample": "free_azimuth_ins/NavigationSolution",
+    "/pendulums/angles_sample": "free_azimuth_ins/PendulumAngles",
+    "/integrators/moments_sample": "free_azimuth_ins/CorrectionMoments",
+    "/vehicle/truth_sample": "free_azimuth_ins/VehicleTruth",
+    "/platform/state_sample": "free_azimuth_ins/PlatformState",
+}
+
+# Each column of results.csv from the bag: (topic, value of the message), in the CSV's order
+# and units, exactly as ResultsCsv::write (src/lib/results.cpp) computes it: degrees are the
+# radians times RAD2DEG, one multiplication in double, so the columns are the same doubles.
+BAG_COLUMNS = (
+    ("t", "/vehicle/truth_sample", lambda m: m.t),
+    ("lat_true_deg", "/monitor/errors", lambda m: m.lat_true * RAD2DEG),
+    ("lon_true_deg", "/monitor/errors", lambda m: m.lon_true * RAD2DEG),
+    ("lat_nav_deg", "/nav/solution_sample", lambda m: m.lat * RAD2DEG),
+    ("lon_nav_deg", "/nav/solution_sample", lambda m: m.lon * RAD2DEG),
+    ("azimuth_true_deg", "/monitor/errors", lambda m: m.azimuth_true * RAD2DEG),
+    ("azimuth_nav_deg", "/nav/solution_sample", lambda m: m.azimuth * RAD2DEG),
+    ("pos_error_m", "/monitor/errors", lambda m: m.position_error),
+    ("tilt_rad", "/monitor/errors", lambda m: m.tilt),
+    ("alpha_rad", "/monitor/errors", lambda m: m.alpha),
+    ("beta_rad", "/monitor/errors", lambda m: m.beta),
+    ("theta_rad", "/pendulums/angles_sample", lambda m: m.theta),
+    ("psi_rad", "/pendulums/angles_sample", lambda m: m.psi),
+    ("N12", "/integrators/moments_sample", lambda m: m.N12),
+    ("N34", "/integrators/moments_sample", lambda m: m.N34),
+    ("heading_true_deg", "/vehicle/truth_sample", lambda m: m.heading * RAD2DEG),
+    ("speed_mps", "/vehicle/truth_sample", lambda m: m.speed),
+    ("nav_valid", "/nav/solution_sample", lambda m: 1.0 if m.valid else 0.0),
+    ("gimbal_outer_deg", "/platform/state_sample", lambda m: m.gimbal.x * RAD2DEG),
+    ("gimbal_middle_deg", "/platform/state_sample", lambda m: m.gimbal.y * RAD2DEG),
+    ("gimbal_inner_deg", "/platform/state_sample", lambda m: m.gimbal.z * RAD2DEG),
+    ("delta_deg", "/platform/state_sample", lambda m: m.precession.x * RAD2DEG),
+    ("gamma_deg", "/platform/state_sample", lambda m: m.precession.y * RAD2DEG),
+    ("epsilon_deg", "/platform/state_sample", lambda m: m.precession.z * RAD2DEG),
+)
+
+
+def load_bag(path):
+    """Read a run's bag into the same column dict as load_csv() (without _lineno).
+
+    The rows are the output samples: the steps of BAG_TOPICS, joined on the step number each
+    message carries. A bag cut short (Ctrl-C during a recorded run) may end with a step that
+    only some topics reached: such trailing steps are left out. A step missing from a topic
+    before that, a step twice on a topic, a missing topic or one of another type is an error.
     """
-    raise BagInputUnavailable(
-        "%s: bag input not available yet (the run-sample message type is not defined); "
-        "pass results.csv or a run directory instead" % path
-    )
+    try:
+        import rosbag  # lazily: the CSV path needs no ROS
+    except ImportError as e:
+        raise BagInputUnavailable("%s: cannot read bags: rosbag is not importable (%s; "
+                                  "install python3-rosbag)" % (path, e))
+    if not os.path.exists(path):
+        raise ReportError("%s: file not found" % path)
+    if not os.path.isfile(path):
+        raise ReportError("%s: not a regular file" % path)
+    try:
+        bag = rosbag.Bag(path, "r")
+    except Exception as e:  # ROSBagException, ROSBagFormatException, OSError, ...
+        raise ReportError("%s: cannot read as a rosbag (%s)"
+                          % (path, str(e).strip() or type(e).__name__))
+    by_step = {}
+    try:
+        info = bag.get_type_and_topic_info().topics
+        for topic in sorted(BAG_TOPICS):
+            want = BAG_TOPICS[topic]
+            if topic not in info:
+                raise ReportError(
+                    "%s: no topic %s (%s) in the bag: a run's bag records %s (simulate "
+                    "--record)" % (path, topic, want, ", ".join(sorted(BAG_TOPICS))))
+            if info[topic].msg_type != want:
+                raise ReportError("%s: topic %s is %s, not %s"
+                                  % (path, topic, info[topic].msg_type, want))
+        for topic, msg, _ in bag.read_messages(topics=sorted(BAG_TOPICS)):
+            steps = by_step.setdefault(topic, {})
+            step = int(msg.step)
+            if step in steps:
+                raise ReportError("%s: topic %s has step %d twice" % (path, topic, step))
+            steps[step] = msg
+    except ReportError:
+        raise
+    except Exception as e:  # a corrupt or truncated bag
+        raise ReportError("%s: cannot read the bag's messages (%s)"
+                          % (path, str(e).strip() or type(e).__name__))
+    finally:
+        bag.close()
+    for topic in sorted(BAG_TOPICS):
+        if not by_step.get(topic):
+            raise ReportError("%s: topic %s has no messages" % (path, topic))
+    common = set.intersection(*(set(v) for v in by_step.values()))
+    if not common:
+        raise ReportError("%s: the sample topics have no step in common" % path)
+    last = max(common)
+    every = set().union(*(set(v) for v in by_step.values()))
+    for topic in sorted(BAG_TOPICS):
+        holes = sorted(s for s in every if s <= last and s not in by_step[topic])
+        if holes:
+            raise ReportError("%s: topic %s has no message for step %d (%d step(s) missing "
+                              "before the last complete step %d)"
+                              % (path, topic, holes[0], len(holes), last))
+    steps = sorted(common)
+    cols = {}
+    for name, topic, value in BAG_COLUMNS:
+        msgs = by_step[topic]
+        cols[name] = np.array([value(msgs[s]) for s in steps], dtype=float)
+    return cols
 
 
 def resolve_input(path):
@@ -174,10 +276,9 @@ def resolve_input(path):
             raise ReportError("%s: run directory has no %s" % (path, RESULTS_NAME))
         summary = os.path.join(path, SUMMARY_NAME)
         return "csv", csv_path, summary if os.path.isfile(summary) else None
-    if path.endswith(".bag"):
-        return "bag", path, None
+    kind = "bag" if path.endswith(".bag") else "csv"
     summary = os.path.join(os.path.dirname(os.path.abspath(path)), SUMMARY_NAME)
-    return "csv", path, summary if os.path.isfile(summary) else None
+    return kind, path, summary if os.path.isfile(summary) else None
 
 
 def load_input(path):
@@ -880,8 +981,10 @@ def make_report(input_path, output_dir, scenario_yaml=None, title=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog="report.py",
-        description="Plots and a markdown summary of a free_azimuth_ins run (results.csv).")
-    ap.add_argument("input", help="results.csv, a run directory holding it, or a .bag (not yet)")
+        description="Plots and a markdown summary of a free_azimuth_ins run (results.csv or "
+        "the run's bag).")
+    ap.add_argument("input", help="results.csv, a run directory holding it, or a run's .bag "
+                    "(simulate --record)")
     ap.add_argument("--output", required=True, help="directory for the PNGs and summary.md")
     ap.add_argument("--scenario-yaml", help="scenario file: earth R, U, j and scheme g")
     ap.add_argument("--title", help="title for the plots and summary (default: scenario name)")

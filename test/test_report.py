@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Tests for scripts/report.py (no ROS needed).
+"""Tests for scripts/report.py (ROS only for the bag input: rosbag, and the built package to
+record a run; those tests are skipped, saying why, without them).
 
     /usr/bin/python3 -m unittest discover -s test -p 'test_report.py' -v     (from the package)
 
@@ -274,23 +275,162 @@ class ScenarioYamlTest(TmpDirCase):
             report.read_scenario_constants(p)
 
 
-class BagStubTest(TmpDirCase):
-    def test_load_bag_raises_clear_error(self):
-        with self.assertRaisesRegex(report.BagInputUnavailable, "bag input not available yet"):
-            report.load_bag(self.path("run.bag"))
-        self.assertTrue(issubclass(report.BagInputUnavailable, report.ReportError))
+try:
+    import rosbag  # Debian's python3-rosbag: only the bag tests need it
+    from std_msgs.msg import String
+except ImportError as _e:
+    rosbag = None
+    NO_ROSBAG = "rosbag is not importable (%s): install python3-rosbag" % _e
+else:
+    NO_ROSBAG = ""
 
-    def test_no_fallback_to_a_csv_beside_the_bag(self):
-        write_csv(self.path("results.csv"), synthetic_columns(duration=3600))
+ROOT = os.path.abspath(os.path.join(HERE, ".."))
+DEVEL_SETUP = os.path.join(ROOT, "build", "devel", "setup.bash")
+NO_BUILD = ("the package is not built (no %s): build it (make -C build) to test reading a "
+            "recorded run's bag" % DEVEL_SETUP)
+
+
+def devel_env():
+    """The environment of build/devel/setup.bash (roslaunch finds the package, record_run its
+    messages), as `source build/devel/setup.bash` gives it."""
+    p = subprocess.run(["bash", "-c", 'set +u; source "$0" >/dev/null && env -0', DEVEL_SETUP],
+                       capture_output=True, check=True)
+    return dict(kv.split("=", 1) for kv in p.stdout.decode().split("\0") if "=" in kv)
+
+
+def copy_bag(src, dst, keep=lambda topic, msg_raw: True):
+    """Copies a bag's messages (raw, no message classes needed), keeping those keep() accepts."""
+    with rosbag.Bag(src) as a, rosbag.Bag(dst, "w") as b:
+        for topic, raw, t in a.read_messages(raw=True):
+            if keep(topic, raw):
+                b.write(topic, raw, t, raw=True)
+
+
+def raw_step(raw):
+    """The step of a raw free_azimuth_ins message: a uint64 after the Header."""
+    data = raw[1]
+    (flen,) = struct.unpack_from("<I", data, 12)
+    return struct.unpack_from("<Q", data, 16 + flen)[0]
+
+
+@unittest.skipIf(rosbag is None, NO_ROSBAG)
+class BagInputErrorTest(TmpDirCase):
+    """Bags that are not a run's bag: one line naming the file and the problem, exit 1, and no
+    fallback to a results.csv beside the bag."""
+
+    def expect_error(self, bag, pattern):
+        write_csv(self.path("results.csv"), synthetic_columns(duration=3600))  # not used
+        with self.assertRaisesRegex(report.ReportError, pattern):
+            report.load_input(bag)
+        out = self.path("out")
+        rc, _, err = run_report(bag, "--output", out)
+        self.assertEqual(rc, 1, err)
+        self.assertNotIn("Traceback", err)
+        self.assertIn(bag, err)
+        self.assertRegex(err, pattern)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertFalse(os.path.exists(out))
+
+    def test_not_a_bag(self):
         with open(self.path("run.bag"), "wb") as f:
             f.write(b"#ROSBAG V2.0\n")
-        with self.assertRaisesRegex(report.ReportError, "bag input not available yet"):
-            report.load_input(self.path("run.bag"))
-        rc, _, err = run_report(self.path("run.bag"), "--output", self.path("out"))
-        self.assertEqual(rc, 1)
-        self.assertIn("run.bag: bag input not available yet", err)
-        self.assertNotIn("Traceback", err)
-        self.assertFalse(os.path.exists(self.path("out")))
+        self.expect_error(self.path("run.bag"), "run.bag: cannot read as a rosbag")
+
+    def test_missing_file(self):
+        self.expect_error(self.path("none.bag"), "none.bag: file not found")
+
+    def test_bag_without_the_sample_topics(self):
+        with rosbag.Bag(self.path("fix.bag"), "w") as b:
+            b.write("/chatter", String(data="x"))
+        self.expect_error(self.path("fix.bag"),
+                          r"no topic /integrators/moments_sample \(free_azimuth_ins/"
+                          r"CorrectionMoments\) in the bag: a run's bag records")
+
+    def test_topic_of_another_type(self):
+        with rosbag.Bag(self.path("typ.bag"), "w") as b:
+            for t in report.BAG_TOPICS:
+                b.write(t, String(data="x"))
+        self.expect_error(self.path("typ.bag"), "topic /integrators/moments_sample is "
+                          "std_msgs/String, not free_azimuth_ins/CorrectionMoments")
+
+
+@unittest.skipIf(rosbag is None, NO_ROSBAG)
+@unittest.skipUnless(os.path.exists(DEVEL_SETUP), NO_BUILD)
+class BagInputTest(unittest.TestCase):
+    """A recorded run (test/fixtures/short_ship.yaml through the composed suite, --record):
+    its bag gives the same columns as its results.csv, and the same report."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="test_report_bag_")
+        cls.run_dir = os.path.join(cls.tmp, "run")
+        p = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "simulate"),
+                            os.path.join(ROOT, "test", "fixtures", "short_ship.yaml"),
+                            "--output", cls.run_dir, "--record", "--quiet"],
+                           capture_output=True, text=True, timeout=600, env=devel_env())
+        if p.returncode != 0:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+            raise AssertionError("simulate --record failed (%d): %s" % (
+                p.returncode, (p.stdout + p.stderr)[-2000:]))
+        cls.bag = os.path.join(cls.run_dir, "run.bag")
+        cls.csv = os.path.join(cls.run_dir, "results.csv")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def path(self, *p):
+        return os.path.join(self.tmp, *p)
+
+    def test_bag_columns_equal_the_csv_columns(self):
+        b = report.load_bag(self.bag)
+        c = report.load_csv(self.csv)
+        c.pop("_lineno")
+        self.assertEqual(list(b), HEADER)  # every column of results.csv, in its order
+        self.assertEqual(sorted(b), sorted(c))
+        self.assertEqual(len(b["t"]), 25)  # 120 s, every 5 s, both ends
+        for k in HEADER:
+            np.testing.assert_allclose(b[k], c[k], rtol=1e-12, atol=0, err_msg=k)
+            # In fact the same doubles: the bag holds what the CSV printed with %.17g (which
+            # reads back exactly) and degrees are one multiplication by the same 180/pi.
+            self.assertTrue(np.array_equal(b[k], c[k]), k)
+            self.assertTrue(np.array_equal(np.signbit(b[k]), np.signbit(c[k])), k)
+
+    def test_report_of_the_bag_equals_the_report_of_the_csv(self):
+        out_b, out_c = self.path("rep_bag"), self.path("rep_csv")
+        for src, out in ((self.bag, out_b), (self.csv, out_c)):
+            rc, _, err = run_report(src, "--output", out)
+            self.assertEqual(rc, 0, err)
+        for name in PNGS:
+            with open(os.path.join(out_b, name), "rb") as f1, \
+                    open(os.path.join(out_c, name), "rb") as f2:
+                self.assertEqual(f1.read(), f2.read(), "%s differs" % name)
+        with open(os.path.join(out_b, "summary.md")) as f1, \
+                open(os.path.join(out_c, "summary.md")) as f2:
+            md_b, md_c = f1.read(), f2.read()
+        # Only the input line differs (it names the file read); summary.yaml beside the bag
+        # is read as beside the CSV.
+        self.assertIn("Input: `%s` and `" % self.bag, md_b)
+        self.assertEqual(md_b.replace(self.bag, self.csv), md_c)
+        self.assertIn("short_ship", md_b)
+
+    def test_a_step_missing_mid_run_is_an_error(self):
+        bad = self.path("hole.bag")
+        copy_bag(self.bag, bad, lambda topic, raw: not (
+            topic == "/pendulums/angles_sample" and raw_step(raw) == 5000))
+        with self.assertRaisesRegex(report.ReportError, "hole.bag: topic /pendulums/angles_sample "
+                                    r"has no message for step 5000 \(1 step\(s\) missing"):
+            report.load_bag(bad)
+
+    def test_a_bag_cut_short_drops_its_incomplete_last_step(self):
+        short = self.path("short.bag")
+        copy_bag(self.bag, short, lambda topic, raw: not (
+            topic == "/monitor/errors" and raw_step(raw) == 12000))
+        cols = report.load_bag(short)
+        full = report.load_bag(self.bag)
+        self.assertEqual(len(cols["t"]), len(full["t"]) - 1)
+        for k in HEADER:
+            self.assertTrue(np.array_equal(cols[k], full[k][:-1]), k)
 
 
 class EndToEndTest(TmpDirCase):
@@ -466,7 +606,7 @@ class BadInputTest(TmpDirCase):
         self.assertNotIn("Traceback", err)
 
     def test_validate_columns_directly(self):
-        # The same checks serve the future bag reader (a dict without line numbers).
+        # The same checks serve the bag reader (a dict without line numbers).
         cols = self.good_cols()
         cols["t"] = cols["t"][::-1].copy()
         with self.assertRaisesRegex(report.ReportError, r"src: row 2: time is not increasing"):

@@ -49,7 +49,7 @@ scheme:
     gain_error_34: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 10
 
 route:
-  type: legs               # legs | samples
+  type: legs               # legs | samples | track_file
   # --- type: legs ---
   start:
     lat_deg: 45.0          # deg, [-90, 90]
@@ -76,6 +76,26 @@ route:
   #   - [60, 45.001, 10.002]
   # smoothing_time: 20     # s, >= 0: smoothing-spline bandwidth; 0 interpolates
   # min_speed_for_heading: 0.5  # m/s, > 0: below it the heading is held or interpolated
+  # --- type: track_file (instead of start/jerk_max/legs): a recorded track, e.g.
+  #   config/scenarios/harbour_track.yaml; the format is described in track_file.h (columns
+  #   time, lat, lon [, height] [, heading], comma- or whitespace-separated, optional header) ---
+  # file: ../tracks/run1.csv   # path, required: relative to this scenario file's directory
+  #                            #   unless absolute; errors in it name the track file's line
+  # smoothing_time: 20         # s, >= 0: smoothing-spline bandwidth; default 0 (interpolates,
+  #                            #   noise included)
+  # duplicates: error          # error | drop: equal consecutive times are an error, or the
+  #                            #   later ones are dropped (and reported) if their positions
+  #                            #   agree within duplicate_tolerance_m; default error
+  # duplicate_tolerance_m: 1.0 # m, >= 0: great-circle distance on the sphere; default 1
+  # gaps: error                # error | allow: a time step above max_gap is an error, or
+  #                            #   bridged by the spline (and reported); default error
+  # max_gap: auto              # s, > 0, or auto (= 10 x the median time step); default auto
+  # max_speed: 350             # m/s, > 0: a faster step between consecutive samples is a
+  #                            #   position jump (always an error); default 350
+  # min_speed_for_heading: 0.5 # m/s, > 0: as for samples; a heading column is used below it
+  # sway: {...}                # as above
+  # Times are shifted to start at 0; heights are read and reported, not used. What the loader
+  # read and repaired is printed as notes by simulate_library (simulate --library, --check).
 
 initial:
   platform_azimuth_deg: 0.0   # deg: true azimuth of the platform's y axis at t = 0

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "free_azimuth_ins/gyro_platform.h"
 #include "free_azimuth_ins/leg_route.h"
@@ -58,6 +59,9 @@ struct Scenario {
   NavForm nav_form = NavForm::kDirectionCosine;
   double nav_pole_cap = 0.1 * M_PI / 180.0;  // rad
   int nav_substeps = 1;
+  // What the loader reports beyond errors, one line each, for tools to print at start: e.g. a
+  // track file's layout and the repairs it made (route type track_file).
+  std::vector<std::string> notes;
 
   double loopStep() const { return 1.0 / loop_rate; }
   double schemeG() const { return std::isnan(g) ? earth.j : g; }

@@ -1,7 +1,10 @@
 #include "free_azimuth_ins/scenario_yaml.h"
 
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
+#include "free_azimuth_ins/track_file.h"
 #include "free_azimuth_ins/yaml_reader.h"
 
 namespace free_azimuth_ins {
@@ -47,8 +50,73 @@ SwaySpec readSway(YamlMap& m) {
   return s;
 }
 
+// The track file of route.file: relative to the scenario file's directory (the directory part
+// of `source`; none for text loaded from memory, i.e. the working directory) unless absolute.
+// The joined path is normalised lexically ("a/b/../c" -> "a/c") when that names the same file,
+// so messages show the short form.
+std::string resolveTrackPath(const std::string& file, const std::string& source) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  if (p.is_absolute())
+    return file;
+  const fs::path joined = fs::path(source).parent_path() / p;
+  const fs::path normal = joined.lexically_normal();
+  std::error_code ec;
+  if (normal != joined && fs::equivalent(joined, normal, ec) && !ec)
+    return normal.string();
+  return joined.string();
+}
+
+// route: {type: track_file, file: ..., options}: the file read by loadTrackFile (track_file.h)
+// into a sampled route; its report lines become the scenario's notes.
+void readTrackRoute(YamlMap& r, const SwaySpec& sway, Scenario& sc) {
+  const std::string file = r.text("file", "");
+  if (file.empty())
+    r.fail("file", r.has("file") ? "''" : "(missing)",
+           "is required for type track_file: the track's path, relative to this file's "
+           "directory unless absolute");
+  TrackOptions opt;
+  opt.smoothing_time = r.number("smoothing_time", opt.smoothing_time);
+  opt.duplicates = r.choice("duplicates", {"error", "drop"}, "error") == "drop"
+                       ? TrackOptions::Duplicates::kDrop
+                       : TrackOptions::Duplicates::kError;
+  opt.duplicate_tolerance_m = r.number("duplicate_tolerance_m", opt.duplicate_tolerance_m);
+  opt.allow_gaps = r.choice("gaps", {"error", "allow"}, "error") == "allow";
+  opt.max_gap = r.numberOrAuto("max_gap");  // NaN (auto): 10 x the median step
+  opt.max_speed = r.number("max_speed", opt.max_speed);
+  opt.sway = sway;
+  const double min_speed =
+      r.number("min_speed_for_heading", SampledRouteSpec().min_speed_for_heading);
+  // The options and the Earth first, named by their keys and lines (the track loader would
+  // name them as "track.*" without a line).
+  try {
+    opt.validate("route");
+    sc.earth.validate("earth");
+  } catch (const ConfigError& e) {
+    throw ConfigError(r.locate(e.field()) + ": " + e.field(), e.value(), e.expected());
+  }
+  const std::string path = resolveTrackPath(file, r.source());
+  const std::string key = r.locate(r.field("file")) + ": " + r.field("file");
+  TrackLoadResult t;
+  try {
+    t = loadTrackFile(path, opt, sc.earth);
+  } catch (const ConfigError& e) {
+    if (e.field() == "track file")  // not readable: name the key, the value and the path tried
+      throw ConfigError(key, "'" + file + "'" + (path == file ? "" : " (" + path + ")"),
+                        e.expected());
+    // Bad data: the track loader names file:line, column and value; prefixed with the key.
+    throw ConfigError(key + ": " + e.field(), e.value(), e.expected());
+  }
+  sc.route.kind = RouteConfig::Kind::kSamples;
+  sc.route.samples = std::move(t.spec);
+  sc.route.samples.min_speed_for_heading = min_speed;
+  sc.notes.push_back(r.field("file") + ": " + (path == file ? path : file + " -> " + path));
+  for (const std::string& line : t.report)
+    sc.notes.push_back(path + ": " + line);
+}
+
 void readRoute(YamlMap& r, Scenario& sc) {
-  const std::string type = r.choice("type", {"legs", "samples"}, "legs");
+  const std::string type = r.choice("type", {"legs", "samples", "track_file"}, "legs");
   SwaySpec sway;
   if (r.has("sway")) {
     YamlMap sm = r.map("sway");
@@ -74,6 +142,8 @@ void readRoute(YamlMap& r, Scenario& sc) {
       L.legs.push_back(readLeg(lm));
     }
     L.sway = sway;
+  } else if (type == "track_file") {
+    readTrackRoute(r, sway, sc);
   } else {
     sc.route.kind = RouteConfig::Kind::kSamples;
     SampledRouteSpec& S = sc.route.samples;

@@ -9,8 +9,10 @@ CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
       integrators_(setup_.integrators, setup_.h),
       angles_q_(topics::kPendulums, every_step_) {
   // gyro_platform and navigation_computer.
-  const int moment_subs = params_.integer("moments_subscribers", links(2), 0, 100);
-  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int moment_subs =
+      params_.integer("moments_subscribers", links(2, topics::kMoments), 0, 100);
+  const int sample_subs =
+      params_.integer("sample_subscribers", links(1, topics::kMomentsSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   moments_pub_ = GatedPublisher<CorrectionMoments>(
       nh_.advertise<CorrectionMoments>(topics::kMoments, outQueue(queue)), moment_subs);

@@ -17,8 +17,10 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
   joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
   prefix_ = params_.text("joint_prefix", "");
   platform_frame_ = params_.text("platform_frame", "platform");
-  const int state_subs = params_.integer("state_subscribers", links(known_course ? 2 : 1), 0, 100);
-  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int state_subs =
+      params_.integer("state_subscribers", links(known_course ? 2 : 1, topics::kPlatform), 0, 100);
+  const int sample_subs =
+      params_.integer("sample_subscribers", links(1, topics::kPlatformSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   state_pub_ = GatedPublisher<PlatformState>(
       nh_.advertise<PlatformState>(topics::kPlatform, outQueue(queue)), state_subs);
@@ -28,7 +30,8 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
       nh_.advertise<LoopProgress>(topics::kPlatformProgress, outQueue(100)),
       1);  // only vehicle_motion listens: recorders leave flow control out
   joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
-      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)), links(0));
+      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)),
+      links(0, topics::kJointStates));
   truth_sub_ =
       subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
   moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,

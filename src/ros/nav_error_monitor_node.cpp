@@ -23,7 +23,7 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   // vehicle_motion paces on these.
   errors_pub_ = GatedPublisher<NavigationErrors>(
-      nh_.advertise<NavigationErrors>(topics::kErrors, outQueue(100)), links(1));
+      nh_.advertise<NavigationErrors>(topics::kErrors, outQueue(100)), links(1, topics::kErrors));
   gate(&errors_pub_);
   auto then = [this] { processSamples(); };
   subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruthSample, &truth_q_, queue, then));
@@ -36,7 +36,7 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   subs_.push_back(subscribeSteps<NavigationSolution>(topics::kNavSample, &nav_q_, queue, then));
   if (scenario_.nav_form == NavForm::kKnownCourse) {
     course_pub_ = GatedPublisher<PlatformCourse>(
-        nh_.advertise<PlatformCourse>(topics::kCourse, outQueue(queue)), links(1));
+        nh_.advertise<PlatformCourse>(topics::kCourse, outQueue(queue)), links(1, topics::kCourse));
     gate(&course_pub_);
     auto course = [this] { processCourse(); };
     subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruth, &course_truth_q_, queue, course));

@@ -12,15 +12,17 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
       course_q_(topics::kCourse, every_step_) {
   earth_frame_ = params_.text("earth_frame", "earth");
   fix_frame_ = params_.text("fix_frame", "base_link");
-  const int solution_subs = params_.integer("solution_subscribers", links(0), 0, 100);
-  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int solution_subs = params_.integer("solution_subscribers", links(0, topics::kNav), 0, 100);
+  const int sample_subs =
+      params_.integer("sample_subscribers", links(1, topics::kNavSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   solution_pub_ = GatedPublisher<NavigationSolution>(
       nh_.advertise<NavigationSolution>(topics::kNav, outQueue(queue)), solution_subs);
   sample_pub_ = GatedPublisher<NavigationSolution>(
       nh_.advertise<NavigationSolution>(topics::kNavSample, outQueue(queue)), sample_subs);
   fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
-      nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, outQueue(100)), links(0));
+      nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, outQueue(100)),
+      links(0, topics::kNavFix));
   moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
                                                    [this] { process(); });
   if (known_course_)

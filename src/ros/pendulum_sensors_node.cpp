@@ -13,15 +13,18 @@ PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::N
   joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
   prefix_ = params_.text("joint_prefix", "");
   platform_frame_ = params_.text("platform_frame", "platform");
-  const int angle_subs = params_.integer("angles_subscribers", links(1), 0, 100);
-  const int sample_subs = params_.integer("sample_subscribers", links(1), 0, 100);
+  const int angle_subs =
+      params_.integer("angles_subscribers", links(1, topics::kPendulums), 0, 100);
+  const int sample_subs =
+      params_.integer("sample_subscribers", links(1, topics::kPendulumsSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   angles_pub_ = GatedPublisher<PendulumAngles>(
       nh_.advertise<PendulumAngles>(topics::kPendulums, outQueue(queue)), angle_subs);
   sample_pub_ = GatedPublisher<PendulumAngles>(
       nh_.advertise<PendulumAngles>(topics::kPendulumsSample, outQueue(queue)), sample_subs);
   joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
-      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)), links(0));
+      nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)),
+      links(0, topics::kJointStates));
   truth_sub_ =
       subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
   platform_sub_ =

@@ -101,6 +101,9 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
                         "must be true, false or a number of consumers in [0, 10]");
   }
   ros::param::get(topics::kComposedParam, composed_);
+  std::vector<std::string> recorded;
+  if (ros::param::get(topics::kRecordedTopicsParam, recorded))
+    recorded_.insert(recorded.begin(), recorded.end());
   // The loop's data callbacks run at once where the message arrives (see lockstep.h): in the
   // composed process the publisher's call, in a separate one roscpp's network thread.
   static ImmediateCallbackQueue immediate;
@@ -180,9 +183,11 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
   if (exit_when_done_ && done() && !failed_) {
     // Leave once the consumers have everything (or, with none, after a moment for the last
     // messages to go out): leaving at once would drop what roscpp still holds for them.
-    if (done_since_.isZero()) done_since_ = ros::WallTime::now();
+    if (done_since_.isZero())
+      done_since_ = ros::WallTime::now();
     int64_t acked = last_step_;
-    for (const auto& kv : acked_) acked = std::min(acked, kv.second);
+    for (const auto& kv : acked_)
+      acked = std::min(acked, kv.second);
     const bool all = static_cast<int>(acked_.size()) >= recorder_ && acked >= last_step_;
     if ((recorder_ == 0 && (ros::WallTime::now() - done_since_).toSec() > 0.5) ||
         (recorder_ > 0 && all)) {

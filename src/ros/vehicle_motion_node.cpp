@@ -18,9 +18,10 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
   pace_plant_ = params_.boolean("pace_on_platform", true);
   pace_monitor_ = params_.boolean("pace_on_monitor", true);
   // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
-  const int truth_subs = params_.integer("truth_subscribers", links(known_course ? 3 : 2), 0, 100);
-  const int sample_subs =
-      params_.integer("sample_subscribers", links(pace_monitor_ ? 1 : 0), 0, 100);
+  const int truth_subs =
+      params_.integer("truth_subscribers", links(known_course ? 3 : 2, topics::kTruth), 0, 100);
+  const int sample_subs = params_.integer(
+      "sample_subscribers", links(pace_monitor_ ? 1 : 0, topics::kTruthSample), 0, 100);
   earth_frame_ = params_.text("earth_frame", "earth");
   fix_frame_ = params_.text("fix_frame", "base_link");
   const int queue = static_cast<int>(window_ + 16);
@@ -29,7 +30,8 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
   sample_pub_ = GatedPublisher<VehicleTruth>(
       nh_.advertise<VehicleTruth>(topics::kTruthSample, outQueue(queue)), sample_subs);
   fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
-      nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, outQueue(100)), links(0));
+      nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, outQueue(100)),
+      links(0, topics::kTruthFix));
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", outQueue(10));
   // The monitor acknowledges output samples: let the vehicle run two samples ahead of it.
   monitor_window_ = 2 * samples_.stride + window_;

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     const free_azimuth_ins::Scenario sc = free_azimuth_ins::loadScenarioFile(scenario_path);
+    for (const std::string& note : sc.notes)  // e.g. a track file's layout and repairs
+      std::printf("%s: note: %s\n", scenario_path.c_str(), note.c_str());
     if (check) {
       free_azimuth_ins::ClosedLoop loop(sc);  // builds every block: validates everything
       std::printf("%s: valid (%lld steps)\n", scenario_path.c_str(),

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,7 @@ constexpr const char* kCourse = "monitor/course";
 constexpr const char* kScenarioParam = "/free_azimuth_ins/scenario";
 constexpr const char* kRealtimeParam = "/free_azimuth_ins/realtime_factor";
 constexpr const char* kRecordingParam = "/free_azimuth_ins/recording";
+constexpr const char* kRecordedTopicsParam = "/free_azimuth_ins/recorded_topics";
 constexpr const char* kComposedParam = "/free_azimuth_ins/composed";  // set by composed_suite
 // External consumers (a recorder, a test) acknowledge the steps they have (LoopProgress).
 constexpr const char* kConsumerProgress = "/free_azimuth_ins/consumer_progress";
@@ -134,10 +136,14 @@ class SuiteNode {
   // when the run is recorded, because a recorder sends no acknowledgements to pace on and
   // roscpp would otherwise drop its oldest messages -- recorded data must not be lost.
   int outQueue(int normal) const { return recorder_ ? 0 : normal; }
-  int links(int consumers) const {
-    return (composed_ ? std::min(consumers, 1) : consumers) + recorder_;
+  // A recorder counts only on the topics it records (/free_azimuth_ins/recorded_topics; all
+  // when that is not set).
+  int links(int consumers, const char* topic) const {
+    const bool recorded = recorded_.empty() || recorded_.count("/" + std::string(topic)) > 0;
+    return (composed_ ? std::min(consumers, 1) : consumers) + (recorded ? recorder_ : 0);
   }
-  bool exit_when_done_ = false;    // replays: stop once done (and acknowledged, if consumed)
+  std::set<std::string> recorded_;
+  bool exit_when_done_ = false;  // replays: stop once done (and acknowledged, if consumed)
   double stallTimeout() const {
     return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
   }
