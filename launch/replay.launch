@@ -5,7 +5,9 @@
   the namespace /replay, so its outputs (e.g. /replay/nav/solution) stand beside the recorded
   ones (/nav/solution) and can be compared; every block computes by step number, so it
   reproduces the recorded outputs bit for bit. rate: 0 plays as fast as possible.
-  node: navigation_computer | correction_integrators | pendulum_sensors | gyro_platform -->
+  node: navigation_computer | correction_integrators | pendulum_sensors | gyro_platform
+  sample_subscribers: consumers of the block's *_sample topic (e.g. a benchmark's check) that
+  the block waits for before it publishes. -->
 <launch>
   <arg name="bag"/>
   <arg name="node" default="navigation_computer"/>
@@ -13,15 +15,23 @@
   <arg name="rate" default="0"/>
   <!-- Number of consumers of the replayed block's outputs that acknowledge (tests). -->
   <arg name="consumers" default="0"/>
+  <arg name="sample_subscribers" default="0"/>
   <!-- The delay (-d 1): rosbag play can drop its first message even when it waits for the
-       subscribers; give the connection a second. -->
-  <arg name="play_args" value="--clock --queue=0 --wait-for-subscribers -d 1 -q"/>
+       subscribers; give the connection a second. The unbounded queue (0) and keep-alive (-k):
+       rosbag play reads faster than a block computes, and what it has not sent yet when it
+       reaches the end of the bag would be lost if it left then (the block would stall short of
+       the last step); it stays until the block is done (the block is required: its end ends
+       the launch). -->
+  <arg name="play_args" value="--clock --queue=0 --wait-for-subscribers -d 1 -q --keep-alive"/>
   <!-- Only the topics the block reads: rosbag play waits for a subscriber on each. -->
   <arg name="topics" value="$(eval {'navigation_computer': '/integrators/moments /monitor/course',
                                     'correction_integrators': '/pendulums/angles',
                                     'pendulum_sensors': '/vehicle/truth /platform/state',
                                     'gyro_platform': '/vehicle/truth /integrators/moments'}[node])"/>
-  <arg name="speed" value="$(eval '--immediate' if float(arg('rate')) == 0 else '-r ' + arg('rate'))"/>
+  <!-- As fast as possible: a rate far beyond any reachable one (-r 1e6) rather than rosbag
+       play's immediate mode, which publishes /clock after every message, to every node (rosout
+       too): twice the messages to send. Paced, it publishes /clock at 100 Hz of wall time. -->
+  <arg name="speed" value="$(eval '-r ' + ('1e6' if float(arg('rate')) == 0 else arg('rate')))"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
@@ -32,31 +42,35 @@
           type="navigation_computer" name="navigation_computer" output="screen" required="true">
       <remap from="integrators/moments" to="/integrators/moments"/>
       <remap from="monitor/course" to="/monitor/course"/>
-      <param name="sample_subscribers" value="0"/>
+      <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
+      <param name="tcp_nodelay" value="false"/>
     </node>
     <node if="$(eval node == 'correction_integrators')" pkg="free_azimuth_ins"
           type="correction_integrators" name="correction_integrators" output="screen"
           required="true">
       <remap from="pendulums/angles" to="/pendulums/angles"/>
-      <param name="sample_subscribers" value="0"/>
+      <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
+      <param name="tcp_nodelay" value="false"/>
       <param name="moments_subscribers" value="$(arg consumers)"/>
     </node>
     <node if="$(eval node == 'pendulum_sensors')" pkg="free_azimuth_ins" type="pendulum_sensors"
           name="pendulum_sensors" output="screen" required="true">
       <remap from="vehicle/truth" to="/vehicle/truth"/>
       <remap from="platform/state" to="/platform/state"/>
-      <param name="sample_subscribers" value="0"/>
+      <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
+      <param name="tcp_nodelay" value="false"/>
       <param name="angles_subscribers" value="$(arg consumers)"/>
     </node>
     <node if="$(eval node == 'gyro_platform')" pkg="free_azimuth_ins" type="gyro_platform"
           name="gyro_platform" output="screen" required="true">
       <remap from="vehicle/truth" to="/vehicle/truth"/>
       <remap from="integrators/moments" to="/integrators/moments"/>
-      <param name="sample_subscribers" value="0"/>
+      <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
+      <param name="tcp_nodelay" value="false"/>
       <param name="state_subscribers" value="$(arg consumers)"/>
     </node>
   </group>

@@ -85,6 +85,7 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   stall_timeout_ = params_.number("stall_timeout", 5.0, 0.1, 3600.0);
   startup_timeout_ = params_.number("startup_timeout", 60.0, 0.1, 3600.0);
   exit_when_done_ = params_.boolean("exit_when_done", false);
+  tcp_nodelay_ = params_.boolean("tcp_nodelay", true);
   ros::param::get(topics::kRealtimeParam, realtime_factor_);
   requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
   input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;
@@ -160,6 +161,21 @@ void SuiteNode::progressed(int64_t step) {
   progress_step_ = step;
   progress_wall_ = ros::WallTime::now();
   stall_reported_ = false;
+  if (!exit_when_done_)
+    return;
+  // A replay reports its own pace, start-up excluded (from its first step to its last).
+  if (first_progress_wall_.isZero()) {
+    first_progress_wall_ = progress_wall_;
+    first_progress_step_ = step;
+  } else if (step >= last_step_) {
+    const double wall = (progress_wall_ - first_progress_wall_).toSec();
+    const double steps = static_cast<double>(step - first_progress_step_);
+    ROS_INFO(
+        "%s: steps %ld..%ld in %.3f s of wall time (start-up excluded): %.0f steps/s, "
+        "%.0fx real time",
+        name_.c_str(), static_cast<long>(first_progress_step_), static_cast<long>(step), wall,
+        steps / wall, steps * setup_.h / wall);
+  }
 }
 
 std::string SuiteNode::publisherNote(const ros::Subscriber& s) {
@@ -201,6 +217,11 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
   if (stalled && !stall_reported_) {
     ROS_ERROR("%s: no progress for %.1f s: %s", name_.c_str(), idle, waiting.c_str());
     stall_reported_ = true;
+    // A replay has no one else to end it: a bag that ends early (or lacks a topic) is fatal.
+    if (exit_when_done_)
+      fatal("replay stopped at step " + std::to_string(progress_step_) + " of " +
+            std::to_string(last_step_) + ": " + waiting +
+            " (does the bag hold the whole run of this scenario?)");
   }
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();

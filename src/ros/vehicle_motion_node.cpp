@@ -10,6 +10,7 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
     : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(setup_.route, setup_.earth, setup_.h) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
   window_ = params_.integer("window", 200, 1, 100000);
+  recorder_window_ = params_.integer("recorder_window", 2000, 1, 1000000);
   // /clock costs roscpp tens of microseconds a message (it wakes its timer threads): by default
   // 1 s of simulated time when running flat out, about every 20 ms of wall time when paced.
   const double auto_clock =
@@ -83,6 +84,10 @@ void VehicleMotionNode::pump() {
     limit = std::min(limit, plant_done_ + window_);
   if (pace_monitor_)
     limit = std::min(limit, monitor_done_ + monitor_window_);
+  // Recorders too: what they have not taken waits in unbounded queues (never dropped), so
+  // without this a slow recorder would grow them without end on a long run.
+  if (recorder_ > 0)
+    limit = std::min(limit, consumersDone() + recorder_window_);
   while (next_ <= limit) {
     if (realtime_factor_ > 0.0) {
       const double due = vehicle_.time(next_) / realtime_factor_;
@@ -143,7 +148,7 @@ std::string VehicleMotionNode::waitingFor() const {
   if (pace_plant_ && next_ > plant_done_ + window_)
     return "gyro_platform's progress past step " + std::to_string(plant_done_) + " on " +
            progress_sub_.getTopic() + publisherNote(progress_sub_);
-  if (recorder_ > 0 && next_ > consumersDone() + window_)
+  if (recorder_ > 0 && next_ > consumersDone() + recorder_window_)
     return std::to_string(recorder_) + " recorder(s) acknowledging past step " +
            std::to_string(consumersDone()) + " on " + consumer_sub_.getTopic() +
            publisherNote(consumer_sub_);

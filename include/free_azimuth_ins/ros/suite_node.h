@@ -103,8 +103,9 @@ class SuiteNode {
       then();
     });
     so.callback_queue = data_queue_;  // null: the node handle's queue
-    // The loop is a chain of small messages, each waiting for the last: no Nagle delays.
-    so.transport_hints = ros::TransportHints().tcpNoDelay();
+    // The loop is a chain of small messages, each waiting for the last: no Nagle delays. A
+    // replay (~tcp_nodelay false) waits for nothing and may let TCP batch its inputs.
+    so.transport_hints = ros::TransportHints().tcpNoDelay(tcp_nodelay_);
     return nh_.subscribe(so);
   }
   // Sample steps (every output_interval, and the last).
@@ -144,6 +145,7 @@ class SuiteNode {
   }
   std::set<std::string> recorded_;
   bool exit_when_done_ = false;  // replays: stop once done (and acknowledged, if consumed)
+  bool tcp_nodelay_ = true;      // on the loop's inputs (~tcp_nodelay)
   double stallTimeout() const {
     return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
   }
@@ -161,6 +163,8 @@ class SuiteNode {
   ros::WallTimer health_timer_;
   int64_t progress_step_ = -1;
   ros::WallTime progress_wall_;
+  int64_t first_progress_step_ = -1;  // replays: where the pace report starts
+  ros::WallTime first_progress_wall_;
   long rejected_ = 0;
   std::string last_rejection_, fatal_reason_;
   bool failed_ = false, stall_reported_ = false;

@@ -34,6 +34,7 @@ class VehicleMotionNode : public SuiteNode {
   ros::Subscriber progress_sub_, errors_sub_, consumer_sub_;
   std::map<std::string, int64_t> consumer_done_;  // external consumers' acknowledged steps
   int64_t consumersDone() const;
+  int64_t recorder_window_ = 2000;  // steps ahead of the slowest recorder's acknowledgement
   ros::WallTimer pump_timer_;
   int64_t next_ = 0, plant_done_ = -1, monitor_done_ = -1;
   int64_t window_ = 200, monitor_window_ = 0;
