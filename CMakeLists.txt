@@ -77,6 +77,7 @@ target_link_libraries(simulate_library free_azimuth_ins_config)
 # The ROS node suite: one thin node per block, and the same classes composed in one process.
 add_library(free_azimuth_ins_ros
   src/ros/messages.cpp
+  src/ros/joint_states.cpp
   src/ros/ros_params.cpp
   src/ros/suite_node.cpp
   src/ros/vehicle_motion_node.cpp
@@ -146,3 +147,24 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endforeach()
 endif()
+
+# --- visualisation (issue 4) ---
+# platform_visualizer: tf2 frames and rviz markers for launch/view.launch. liburdfdom directly
+# (not the catkin urdf package, whose ROS 2 pluginlib breaks this build).
+find_package(urdfdom REQUIRED)
+add_executable(platform_visualizer
+  src/ros/platform_visualizer_node.cpp
+  src/nodes/platform_visualizer_main.cpp
+)
+target_include_directories(platform_visualizer PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(platform_visualizer free_azimuth_ins_ros ${urdfdom_LIBRARIES}
+  ${catkin_LIBRARIES})
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(t robot_description_errors view_tf rviz_screenshot)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
+      add_rostest(test/rostest/${t}.test DEPENDENCIES platform_visualizer)
+    endif()
+  endforeach()
+endif()
+# --- end visualisation ---

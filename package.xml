@@ -38,4 +38,7 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-tf2-ros</test_depend>
+  <test_depend>xvfb</test_depend>
+  <test_depend>imagemagick</test_depend>
 </package>

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "free_azimuth_ins/ros/joint_states.h"
+
 namespace free_azimuth_ins {
 namespace ros_io {
 
@@ -84,19 +86,7 @@ void GyroPlatformNode::publishJoints(const PlatformStep& p) {
   const boost::shared_ptr<sensor_msgs::JointState> msg(new sensor_msgs::JointState);
   sensor_msgs::JointState& js = *msg;
   js.header.stamp = ros::Time(p.t);
-  js.name = {prefix_ + "outer_gimbal_joint", prefix_ + "middle_gimbal_joint",
-             prefix_ + "inner_gimbal_joint", prefix_ + "housing_1_joint",
-             prefix_ + "housing_3_joint",    prefix_ + "housing_5_joint"};
-  // Housings 1, 3, 5 turn by the deviation of their pair's precession angle from pi/2; 2, 4, 6
-  // are the URDF's mimic joints (the anti-parallelogram).
-  js.position = {p.gimbal.x(),
-                 p.gimbal.y(),
-                 p.gimbal.z(),
-                 p.precession.x() - M_PI / 2,
-                 p.precession.y() - M_PI / 2,
-                 p.precession.z() - M_PI / 2};
-  js.velocity = {p.gimbal_rate.x(),     p.gimbal_rate.y(),     p.gimbal_rate.z(),
-                 p.precession_rate.x(), p.precession_rate.y(), p.precession_rate.z()};
+  appendPlatformJoints(prefix_, p, &js);
   joints_pub_.publish(msg);
 }
 

@@ -20,6 +20,9 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   input_gap_ = realtime_factor_ > 0 ? scenario_.output_interval / realtime_factor_ : 0.0;
   progress_interval_ = params_.number("progress_interval", 5.0, 0.0, 1e6);
   exit_on_stall_ = params_.boolean("exit_on_stall", true);
+  // Wall seconds to stay up after the last step, so that viewers that do not acknowledge
+  // (platform_visualizer) still get the last messages before the run's process exits.
+  linger_ = params_.number("linger", 0.0, 0.0, 60.0);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   // vehicle_motion paces on these.
   errors_pub_ = GatedPublisher<NavigationErrors>(
@@ -164,7 +167,10 @@ void NavErrorMonitorNode::maybeShutdown() {
   for (const auto& kv : consumer_done_)
     done = std::min(done, kv.second);
   const bool all = static_cast<int>(consumer_done_.size()) >= recorder_ && done >= last_step_;
-  if (all || (ros::WallTime::now() - finished_wall_).toSec() > 60.0) {
+  const double since = (ros::WallTime::now() - finished_wall_).toSec();
+  if (all && since < linger_)
+    return;  // the watch timer calls again
+  if (all || since > 60.0 + linger_) {
     if (!all)
       ROS_ERROR("nav_error_monitor: a recorder did not acknowledge the last step within 60 s");
     shutdown_requested_ = true;

@@ -1,5 +1,7 @@
 #include "free_azimuth_ins/ros/pendulum_sensors_node.h"
 
+#include "free_azimuth_ins/ros/joint_states.h"
+
 namespace free_azimuth_ins {
 namespace ros_io {
 
@@ -52,8 +54,7 @@ void PendulumSensorsNode::process() {
     if (k_ % joint_stride_ == 0 || k_ == last_step_) {
       const boost::shared_ptr<sensor_msgs::JointState> js(new sensor_msgs::JointState);
       js->header.stamp = m->header.stamp;
-      js->name = {prefix_ + "pendulum_7_joint", prefix_ + "pendulum_8_joint"};
-      js->position = {p.theta, p.psi};
+      appendPendulumJoints(prefix_, p.theta, p.psi, js.get());
       joints_pub_.publish(js);
     }
     progressed(k_);

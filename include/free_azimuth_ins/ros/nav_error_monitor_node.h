@@ -43,6 +43,7 @@ class NavErrorMonitorNode : public SuiteNode {
   bool shutdown_requested_ = false;
   bool course_busy_ = false;
   ros::WallTime finished_wall_;
+  double linger_ = 0.0;  // s of wall time up after the last step
   void maybeShutdown();
   GatedPublisher<NavigationErrors> errors_pub_;
   GatedPublisher<PlatformCourse> course_pub_;

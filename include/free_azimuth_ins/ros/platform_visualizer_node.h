@@ -1,0 +1,136 @@
+// platform_visualizer: tf2 frames and rviz markers of the platform and the globe, for watching
+// a run (launch/view.launch). Not part of the lockstep: plain roscpp subscriptions with small
+// queues, so a slow viewer drops messages instead of pacing or blocking the suite. It takes
+// the steps on a grid (every `interval` of simulated time, by step number) and draws the
+// newest step for which the truth, the platform, the pendulums and the navigation solution
+// have all arrived, at most `max_rate` times a second of wall time.
+//
+// Each picture also goes out as one sensor_msgs/JointState (~joint_states: every driven
+// joint, the plant's and the pendulums' values of that step, at its stamp) for the
+// robot_state_publisher of view.launch: its tf2 frames then match this node's at every
+// picture (robot_state_publisher reads with a queue of one, and the suite's two JointState
+// publishers at a high pace would make it skip steps and the tree interpolate).
+//
+// Published frames (names are parameters): earth -> base_link (the body: R n_E, C_BtoE),
+// earth -> enu (the local level at the true position: the seed's xi-eta-zeta), earth ->
+// platform_nav (the platform as the computer believes it: R n(lat, lon), C_PtoE), and, in a
+// tree of its own, globe -> globe_vehicle (the true position and local level on the scaled
+// globe). robot_state_publisher adds base_link -> ... -> platform from /joint_states.
+//
+// Not a SuiteNode: that class is the lockstep's machinery (step queues that stop the node on
+// a lost message, a stall watchdog, gated publishers), which a viewer that may drop
+// messages must not have. Parameters are validated the same way (RosParams).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "free_azimuth_ins/ros/messages.h"
+#include "free_azimuth_ins/ros/ros_params.h"
+#include "free_azimuth_ins/rotation.h"
+#include "free_azimuth_ins/scenario.h"
+
+namespace free_azimuth_ins {
+namespace ros_io {
+
+// The joints the suite publishes on /joint_states (gyro_platform, pendulum_sensors), without
+// the joint prefix; config/platform_joints.yaml lists the same.
+const std::vector<std::string>& publishedJointNames();
+
+// Checks a robot description against the joints the suite publishes (each name with
+// `prefix`), and that `base_frame` is its root link and `platform_frame` one of its links.
+// `param` is the parameter's resolved name, for the messages. Throws ConfigError naming the
+// parameter, and the joint or link at fault.
+void checkRobotDescription(const std::string& param, const std::string& urdf_xml,
+                           const std::string& prefix, const std::string& base_frame,
+                           const std::string& platform_frame);
+
+class PlatformVisualizerNode {
+ public:
+  // Reads the scenario, the parameters and robot_description; throws ConfigError.
+  PlatformVisualizerNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  bool failed() const { return false; }  // a viewer has nothing to fail on after start-up
+
+ private:
+  // One grid step as it arrives, topic by topic.
+  struct Sample {
+    unsigned have = 0;  // bits: kTruth | kPlatform | kPendulums | kNav
+    ros::Time stamp;
+    double t = 0.0;
+    Vector3d n_E = Vector3d::UnitZ(), n_I = Vector3d::UnitZ();  // true Up
+    Matrix3d C_BtoE = Matrix3d::Identity();
+    Quaterniond q_PtoI = Quaterniond::Identity();
+    PlatformStep platform;          // gimbal and precession angles for the joint states
+    double theta = 0.0, psi = 0.0;  // pendulums 7, 8, rad
+    double lat_nav = 0.0, lon_nav = 0.0;
+    Matrix3d C_PtoE_nav = Matrix3d::Identity();
+    bool nav_valid = false;
+    std::string nav_status, nav_form;
+  };
+  enum : unsigned { kTruth = 1, kPlatform = 2, kPendulums = 4, kNav = 8, kAll = 15 };
+
+  void onTruth(const VehicleTruth::ConstPtr& m);
+  void onPlatform(const PlatformState::ConstPtr& m);
+  void onPendulums(const PendulumAngles::ConstPtr& m);
+  void onNav(const NavigationSolution::ConstPtr& m);
+  // The sample of a grid step (nullptr off the grid or far behind the newest one).
+  Sample* slot(int64_t step, unsigned topic);
+  void completed(int64_t step, Sample* s);
+  void onTimer(const ros::WallTimerEvent&);
+  void render();
+  // note: what is missing when no new step came for a while ("" normally).
+  void drawStep(int64_t step, const Sample& s, const std::string& note);
+  void drawWaiting();
+  void sendTruthFrames(int64_t step, const Sample& s,
+                       std::vector<geometry_msgs::TransformStamped>* tf);
+  void publishGlobe(const Sample* s, const std::string& text, bool force);
+  std::string missingInput() const;
+
+  ros::NodeHandle nh_, pnh_;
+  RosParams params_;
+  Scenario scenario_;
+  double R_ = 0.0;          // Earth radius, m
+  double h_ = 0.0;          // loop step, s
+  int64_t last_step_ = 0;   // the run's last step
+  int64_t stride_ = 1;      // grid: every stride-th step and the last
+  double max_rate_ = 30.0;  // Hz of wall time (0: draw every grid step)
+  double globe_rate_ = 5.0;
+  double track_interval_ = 10.0;  // s of simulated time between track points
+  size_t max_track_points_ = 5000;
+  double globe_scale_ = 1e-6;
+  double globe_marker_size_ = 0.002;  // globe units (rviz metres): line widths, dots, text
+  double arrow_length_ = 0.40;        // m
+  double vertical_gain_ = 1.0;        // exaggeration of the apparent verticals' angles (display)
+  double stale_timeout_ = 2.0;        // s of wall time without a complete step: say what is missing
+  std::string earth_frame_, base_frame_, enu_frame_, platform_frame_, platform_nav_frame_,
+      globe_frame_, globe_vehicle_frame_;
+
+  ros::Subscriber truth_sub_, platform_sub_, pendulums_sub_, nav_sub_;
+  ros::Publisher close_up_pub_, globe_pub_, globe_static_pub_, joints_pub_;
+  bool static_has_position_ = false;                // the fine graticule is around the vehicle
+  double static_lat_c_ = 0.0, static_lon_c_ = 0.0;  // its centre, whole degrees
+  std::string joint_prefix_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster globe_tf_;
+  ros::WallTimer timer_;
+
+  std::map<int64_t, Sample> pending_;
+  int64_t newest_complete_ = -1, drawn_ = -1, truth_frames_step_ = -1, newest_truth_ = -1;
+  Sample complete_;  // the newest complete sample
+  Sample newest_truth_sample_;
+  int64_t newest_[4] = {-1, -1, -1, -1};  // newest grid step per topic
+  ros::WallTime last_draw_wall_, last_globe_wall_, last_static_wall_, last_complete_wall_;
+  double next_track_t_ = -1.0;
+  std::deque<Vector3d> track_true_, track_nav_;  // unit Up vectors
+};
+
+}  // namespace ros_io
+}  // namespace free_azimuth_ins

@@ -1,0 +1,62 @@
+<!-- Watch a scenario in rviz: the platform close-up (level while the vehicle turns and rolls,
+     the gyro housings precessing in pairs, the pendulums) and the globe (true and computed
+     tracks, position error, tilt).
+  roslaunch free_azimuth_ins view.launch [scenario:=<file>] [realtime_factor:=60]
+            [view:=both|platform|globe] [output_dir:=<dir>] [composed:=true] [interval:=0.1]
+  scenario: default config/scenarios/ship_watch.yaml (2 h of a rolling, turning ship).
+  realtime_factor: paces the suite (60: a ship's turns at a watchable speed; the roll sway is
+    quicker to watch at 5 or 10).
+  view: which rviz windows to open (both: two instances).
+  interval: simulated seconds between the pictures (joint states, frames, markers).
+  rviz: false starts everything but rviz (for tests that start their own).
+  The views stay up when the run ends; closing an rviz window ends everything. -->
+<launch>
+  <arg name="scenario" default="$(find free_azimuth_ins)/config/scenarios/ship_watch.yaml"/>
+  <arg name="realtime_factor" default="60"/>
+  <arg name="view" default="both"/>
+  <arg name="output_dir" default=""/>
+  <arg name="composed" default="true"/>
+  <arg name="interval" default="0.1"/>
+  <!-- A URDF made by scripts/make_urdf.py with a name prefix needs joint_prefix set to it. -->
+  <arg name="urdf" default="$(find free_azimuth_ins)/urdf/free_azimuth_platform.urdf"/>
+  <arg name="joint_prefix" default=""/>
+  <arg name="rviz" default="true"/>
+  <!-- Extra rviz options, e.g. the full-screen option (only the render area: scripts/make_screenshots.py). -->
+  <arg name="rviz_args" default=""/>
+  <!-- A misspelt view stops roslaunch here with this arg's name in the message. -->
+  <arg name="view_must_be_both_platform_or_globe"
+       value="$(eval view in ('both', 'platform', 'globe') or view_must_be_both_platform_or_globe)"/>
+
+  <include file="$(find free_azimuth_ins)/launch/simulate.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="composed" value="$(arg composed)"/>
+    <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+    <arg name="output_dir" value="$(arg output_dir)"/>
+    <!-- Keep the views up after the monitor ends the run. -->
+    <arg name="required" value="false"/>
+  </include>
+
+  <!-- The run's process stays up a second after the last step, so the views get it. -->
+  <param name="/nav_error_monitor/linger" value="1.0" type="double"/>
+  <!-- The suite's own joint states only every output_interval (they are for recording);
+       robot_state_publisher takes the visualizer's, one message per picture. -->
+  <param name="/gyro_platform/joint_prefix" value="$(arg joint_prefix)"/>
+  <param name="/pendulum_sensors/joint_prefix" value="$(arg joint_prefix)"/>
+
+  <param name="robot_description" textfile="$(arg urdf)"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <remap from="joint_states" to="platform_visualizer/joint_states"/>
+  </node>
+  <node pkg="free_azimuth_ins" type="platform_visualizer" name="platform_visualizer"
+        output="screen" required="true">
+    <param name="interval" value="$(arg interval)" type="double"/>
+    <param name="joint_prefix" value="$(arg joint_prefix)"/>
+  </node>
+
+  <group if="$(arg rviz)">
+    <node if="$(eval view in ('both', 'platform'))" pkg="rviz" type="rviz" name="rviz_platform"
+          args="-d $(find free_azimuth_ins)/rviz/platform.rviz $(arg rviz_args)" required="true"/>
+    <node if="$(eval view in ('both', 'globe'))" pkg="rviz" type="rviz" name="rviz_globe"
+          args="-d $(find free_azimuth_ins)/rviz/globe.rviz $(arg rviz_args)" required="true"/>
+  </group>
+</launch>
