@@ -127,7 +127,7 @@ if(CATKIN_ENABLE_TESTING)
     test_track_file
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
-  foreach(t test_urdf test_report test_bag_to_track)
+  foreach(t test_urdf test_report test_bag_to_track test_node_params)
     catkin_run_tests_target(pyunit ${t} pyunit-${t}.xml
       COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py --junit-xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${t}.xml"
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

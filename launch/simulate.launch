@@ -1,6 +1,6 @@
 <!-- A scenario through the node suite, in simulated time.
   roslaunch free_azimuth_ins simulate.launch scenario:=<file> [composed:=true] [record:=false]
-            [rviz:=false] [realtime_factor:=0] [output_dir:=<dir>]
+            [realtime_factor:=0] [output_dir:=<dir>] [record_topics:=[...]]
   composed: the six nodes' classes in one process (fast), or one process per node.
   realtime_factor: 0 runs as fast as the machine allows; 60 paces a run at 60x for watching.
   output_dir: where nav_error_monitor writes results.csv and summary.yaml ("" : nowhere).
@@ -9,7 +9,6 @@
   <arg name="scenario"/>
   <arg name="composed" default="true"/>
   <arg name="record" default="false"/>
-  <arg name="rviz" default="false"/>
   <arg name="realtime_factor" default="0"/>
   <arg name="output_dir" default=""/>
   <arg name="bag" default="$(arg output_dir)/run.bag"/>
