@@ -1,10 +1,12 @@
 <!-- A scenario through the node suite, in simulated time.
   roslaunch free_azimuth_ins simulate.launch scenario:=<file> [composed:=true] [record:=false]
-            [realtime_factor:=0] [output_dir:=<dir>] [record_topics:=[...]]
+            [realtime_factor:=0] [output_dir:=<dir>] [record_topics:=[...]] [rviz:=false]
   composed: the six nodes' classes in one process (fast), or one process per node.
   realtime_factor: 0 runs as fast as the machine allows; 60 paces a run at 60x for watching.
   output_dir: where nav_error_monitor writes results.csv and summary.yaml ("" : nowhere).
-  record: rosbag records every topic needed to replay the run into <output_dir>/run.bag. -->
+  record: rosbag records every topic needed to replay the run into <output_dir>/run.bag.
+  rviz: the viewers of launch/viewers.launch too (the run still ends when it is done; for
+    watching, view.launch paces it and keeps the views up). -->
 <launch>
   <arg name="scenario"/>
   <arg name="composed" default="true"/>
@@ -16,6 +18,7 @@
   <arg name="record_topics" default=""/>
   <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
   <arg name="required" default="true"/>
+  <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
@@ -46,4 +49,6 @@
     <param name="bag" value="$(arg bag)"/>
     <rosparam if="$(eval record_topics != '')" param="topics" subst_value="true">$(arg record_topics)</rosparam>
   </node>
+
+  <include if="$(arg rviz)" file="$(find free_azimuth_ins)/launch/viewers.launch"/>
 </launch>

@@ -23,9 +23,6 @@
   <arg name="rviz" default="true"/>
   <!-- Extra rviz options, e.g. the full-screen option (only the render area: scripts/make_screenshots.py). -->
   <arg name="rviz_args" default=""/>
-  <!-- A misspelt view stops roslaunch here with this arg's name in the message. -->
-  <arg name="view_must_be_both_platform_or_globe"
-       value="$(eval view in ('both', 'platform', 'globe') or view_must_be_both_platform_or_globe)"/>
 
   <include file="$(find free_azimuth_ins)/launch/simulate.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -36,27 +33,12 @@
     <arg name="required" value="false"/>
   </include>
 
-  <!-- The run's process stays up a second after the last step, so the views get it. -->
-  <param name="/nav_error_monitor/linger" value="1.0" type="double"/>
-  <!-- The suite's own joint states only every output_interval (they are for recording);
-       robot_state_publisher takes the visualizer's, one message per picture. -->
-  <param name="/gyro_platform/joint_prefix" value="$(arg joint_prefix)"/>
-  <param name="/pendulum_sensors/joint_prefix" value="$(arg joint_prefix)"/>
-
-  <param name="robot_description" textfile="$(arg urdf)"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <remap from="joint_states" to="platform_visualizer/joint_states"/>
-  </node>
-  <node pkg="free_azimuth_ins" type="platform_visualizer" name="platform_visualizer"
-        output="screen" required="true">
-    <param name="interval" value="$(arg interval)" type="double"/>
-    <param name="joint_prefix" value="$(arg joint_prefix)"/>
-  </node>
-
-  <group if="$(arg rviz)">
-    <node if="$(eval view in ('both', 'platform'))" pkg="rviz" type="rviz" name="rviz_platform"
-          args="-d $(find free_azimuth_ins)/rviz/platform.rviz $(arg rviz_args)" required="true"/>
-    <node if="$(eval view in ('both', 'globe'))" pkg="rviz" type="rviz" name="rviz_globe"
-          args="-d $(find free_azimuth_ins)/rviz/globe.rviz $(arg rviz_args)" required="true"/>
-  </group>
+  <include file="$(find free_azimuth_ins)/launch/viewers.launch">
+    <arg name="view" value="$(arg view)"/>
+    <arg name="interval" value="$(arg interval)"/>
+    <arg name="urdf" value="$(arg urdf)"/>
+    <arg name="joint_prefix" value="$(arg joint_prefix)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_args" value="$(arg rviz_args)"/>
+  </include>
 </launch>

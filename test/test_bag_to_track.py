@@ -212,6 +212,64 @@ class ConvertTest(TmpDirCase):
         self.assertFalse(os.path.exists(self.path("t2.csv")))
 
 
+class ScenarioBagRouteTest(TmpDirCase):
+    """route: {type: navsatfix_bag}: scripts/simulate converts the bag (bag_to_track) and runs
+    the converted scenario; the results equal those of the same track as a track_file."""
+
+    SCENARIO = ("name: from_bag\nduration: 4\nloop_rate: 10\noutput_interval: 1\n"
+                "route:\n  type: %s\n%s  smoothing_time: 1\n")
+    N = ConvertTest.N
+    make_bag = ConvertTest.make_bag
+
+    def simulate(self, scenario, out):
+        return subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "simulate"),
+                               scenario, "--output", out, "--library", "--quiet"],
+                              capture_output=True, text=True, timeout=120, env=devel_env())
+
+    def test_bag_route_equals_track_file_route(self):
+        self.make_bag()
+        with open(self.path("bag_scenario.yaml"), "w") as f:
+            f.write(self.SCENARIO % ("navsatfix_bag", "  bag: fixes.bag\n  topic: /fix\n"))
+        p = self.simulate(self.path("bag_scenario.yaml"), self.path("out_bag"))
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("route from fixes.bag (/fix)", p.stdout)
+        self.assertIn("bag_to_track: ", p.stdout)  # its report (the skipped fixes) is shown
+        with open(self.path("out_bag", "scenario.yaml")) as f:
+            converted = f.read()
+        self.assertIn("type: track_file", converted)
+        self.assertNotIn("topic:", converted)
+        # The same bag converted by hand, as a track_file scenario.
+        rc, _, err = run_tool(self.path("fixes.bag"), "--topic", "/fix",
+                              "--output", self.path("track.csv"))
+        self.assertEqual(rc, 0, err)
+        with open(self.path("file_scenario.yaml"), "w") as f:
+            f.write(self.SCENARIO % ("track_file", "  file: track.csv\n"))
+        p = self.simulate(self.path("file_scenario.yaml"), self.path("out_file"))
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        with open(self.path("out_bag", "results.csv"), "rb") as a, \
+                open(self.path("out_file", "results.csv"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
+    def test_bag_route_errors(self):
+        self.make_bag()
+        with open(self.path("no_topic.yaml"), "w") as f:
+            f.write(self.SCENARIO % ("navsatfix_bag", "  bag: fixes.bag\n"))
+        p = self.simulate(self.path("no_topic.yaml"), self.path("out1"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("route.topic is required for type navsatfix_bag", p.stderr)
+        with open(self.path("wrong_topic.yaml"), "w") as f:
+            f.write(self.SCENARIO % ("navsatfix_bag", "  bag: fixes.bag\n  topic: /gps\n"))
+        p = self.simulate(self.path("wrong_topic.yaml"), self.path("out2"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("could not be converted", p.stderr)
+        # Straight to the C++ loader (simulate_library, the nodes): it says what to do.
+        q = subprocess.run([SIMULATE_LIBRARY, self.path("wrong_topic.yaml"), "--check"],
+                           capture_output=True, text=True)
+        self.assertNotEqual(q.returncode, 0)
+        self.assertIn("route.type: navsatfix_bag", q.stdout + q.stderr)
+        self.assertIn("scripts/simulate", q.stdout + q.stderr)
+
+
 class ErrorTest(TmpDirCase):
     def expect_error(self, args, *parts):
         out = self.path("track.csv")

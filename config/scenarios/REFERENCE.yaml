@@ -96,6 +96,14 @@ route:
   # sway: {...}                # as above
   # Times are shifted to start at 0; heights are read and reported, not used. What the loader
   # read and repaired is printed as notes by simulate_library (simulate --library, --check).
+  # --- type: navsatfix_bag: a bag of sensor_msgs/NavSatFix; scripts/simulate (rosrun
+  #   free_azimuth_ins simulate) converts it with bag_to_track into <output>/track.csv and runs
+  #   <output>/scenario.yaml with a track_file route; other entry points say so and stop ---
+  # bag: ../bags/gnss.bag       # path, required: relative to this scenario file's directory
+  # topic: /fix                 # required: the NavSatFix topic
+  # heading_topic: /heading     # optional: VehicleTruth, QuaternionStamped or Imu (ENU)
+  # heading_tolerance: 0.5      # s: nearest heading message in stamp
+  # ...                         # and every track_file option above (smoothing_time, ...)
 
 initial:
   platform_azimuth_deg: 0.0   # deg: true azimuth of the platform's y axis at t = 0

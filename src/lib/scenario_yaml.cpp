@@ -116,7 +116,15 @@ void readTrackRoute(YamlMap& r, const SwaySpec& sway, Scenario& sc) {
 }
 
 void readRoute(YamlMap& r, Scenario& sc) {
-  const std::string type = r.choice("type", {"legs", "samples", "track_file"}, "legs");
+  const std::string type =
+      r.choice("type", {"legs", "samples", "track_file", "navsatfix_bag"}, "legs");
+  // A bag needs rosbag, which this library does not use: scripts/simulate converts it.
+  if (type == "navsatfix_bag")
+    r.fail("type", "navsatfix_bag",
+           "is converted to a track file by scripts/simulate (rosrun free_azimuth_ins simulate "
+           "<scenario> --output <dir>: it runs bag_to_track and runs <dir>/scenario.yaml); "
+           "elsewhere convert it yourself (bag_to_track <bag> --topic <topic> --output "
+           "track.csv) and use type: track_file");
   SwaySpec sway;
   if (r.has("sway")) {
     YamlMap sm = r.map("sway");
