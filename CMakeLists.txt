@@ -134,7 +134,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # rostests: the node suite, each with its own master (rostest starts one on a free port).
   find_package(rostest REQUIRED)
-  foreach(t suite_composed suite_separate suite_known_course node_faults replay)
+  foreach(t suite_composed suite_separate suite_known_course node_faults replay record)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
       add_rostest(test/rostest/${t}.test)
     endif()
