@@ -228,6 +228,7 @@ PlatformVisualizerNode::PlatformVisualizerNode(const ros::NodeHandle& nh,
   arrow_length_ = params_.number("arrow_length", 0.40, 0.01, 100.0);
   vertical_gain_ = params_.number("apparent_vertical_gain", 1.0, 1.0, 1e4);
   stale_timeout_ = params_.number("stale_timeout", 2.0, 0.1, 3600.0);
+  labels_ = params_.boolean("labels", true);
   const int queue = params_.integer("queue_size", 5, 1, 1000);
   const std::string prefix = params_.text("joint_prefix", "");
   joint_prefix_ = prefix;
@@ -536,6 +537,8 @@ void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::
              (note.empty() ? "" : "\n" + note);
     close_up.markers.push_back(m);
   }
+  if (labels_)
+    addDeviceLabels(&close_up);
   close_up_pub_.publish(close_up);
 
   const double error = greatCircleDistance(s.n_E, n_nav, R_);
@@ -545,6 +548,41 @@ void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::
                      (s.nav_valid ? "valid" : "INVALID") + " (" + s.nav_status + ", " + s.nav_form +
                      ")" + (note.empty() ? "" : "\n" + note);
   publishGlobe(&s, text, !fresh_tf);  // a refresh goes out at once
+}
+
+void PlatformVisualizerNode::addDeviceLabels(visualization_msgs::MarkerArray* a) const {
+  // The numbers of the seed's Fig. 3 on the bodies, each in its own link's frame (stamp 0:
+  // rviz takes the newest transform of that link).
+  struct Label {
+    const char* link;
+    const char* text;
+    double dz;  // m above (or below) the link's origin, clear of the body
+  };
+  static const Label kLabels[] = {{"platform", "platform \u03a0", 0.0},
+                                  {"housing_1", "1", 0.075},
+                                  {"housing_2", "2", 0.075},
+                                  {"housing_3", "3", 0.075},
+                                  {"housing_4", "4", 0.075},
+                                  {"housing_5", "5", 0.06},
+                                  {"housing_6", "6", 0.06},
+                                  {"pendulum_7", "7", -0.075},
+                                  {"pendulum_8", "8", -0.075},
+                                  {"integrator_9", "9", -0.035},
+                                  {"integrator_10", "10", -0.035},
+                                  {"corrector_11", "11", -0.03},
+                                  {"corrector_12", "12", -0.03},
+                                  {"constant_moment_13", "13", -0.03},
+                                  {"constant_moment_14", "14", -0.03}};
+  int id = 0;
+  for (const Label& l : kLabels) {
+    auto m = marker(joint_prefix_ + l.link, ros::Time(), "devices", id++,
+                    visualization_msgs::Marker::TEXT_VIEW_FACING);
+    m.pose.position.z = l.dz;
+    m.scale.z = 0.045 * arrow_length_;
+    m.color = kText;
+    m.text = l.text;
+    a->markers.push_back(m);
+  }
 }
 
 void PlatformVisualizerNode::drawWaiting() {

@@ -17,6 +17,7 @@ import unittest
 
 import rospy
 import rostest
+from visualization_msgs.msg import MarkerArray
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import suite_test_utils as util  # noqa: E402
@@ -65,6 +66,27 @@ class RobotDescriptionErrors(unittest.TestCase):
             self.assertTrue(up, "the node did not start on a good description (exit code %s)"
                             % p.poll())
         finally:
+            p.send_signal(signal.SIGINT)
+            p.wait(timeout=20)
+
+    def test_without_the_suite_the_views_say_what_is_missing(self):
+        # rviz shows the status text; here it is read from the markers themselves.
+        texts = []
+        subs = [rospy.Subscriber("/viz_wait/" + t, MarkerArray,
+                                 lambda a: texts.extend(m.text for m in a.markers if m.text))
+                for t in ("close_up", "globe")]
+        p = subprocess.Popen(node_cmd("viz_wait"), stdout=subprocess.DEVNULL,
+                             stderr=subprocess.STDOUT)
+        try:
+            want = "waiting for vehicle/truth (nothing publishes it)"
+            end = time.time() + 30
+            while time.time() < end and p.poll() is None and \
+                    sum(want in t for t in texts) < 2:
+                time.sleep(0.1)
+            self.assertGreaterEqual(sum(want in t for t in texts), 2, texts[-3:])
+        finally:
+            for sub in subs:
+                sub.unregister()
             p.send_signal(signal.SIGINT)
             p.wait(timeout=20)
 

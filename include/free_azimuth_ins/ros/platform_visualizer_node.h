@@ -89,6 +89,7 @@ class PlatformVisualizerNode {
   // note: what is missing when no new step came for a while ("" normally).
   void drawStep(int64_t step, const Sample& s, const std::string& note);
   void drawWaiting();
+  void addDeviceLabels(visualization_msgs::MarkerArray* a) const;  // Fig. 3's numbers
   void sendTruthFrames(int64_t step, const Sample& s,
                        std::vector<geometry_msgs::TransformStamped>* tf);
   void publishGlobe(const Sample* s, const std::string& text, bool force);
@@ -109,6 +110,7 @@ class PlatformVisualizerNode {
   double globe_marker_size_ = 0.002;  // globe units (rviz metres): line widths, dots, text
   double arrow_length_ = 0.40;        // m
   double vertical_gain_ = 1.0;        // exaggeration of the apparent verticals' angles (display)
+  bool labels_ = true;                // Fig. 3's numbers on the bodies
   double stale_timeout_ = 2.0;        // s of wall time without a complete step: say what is missing
   std::string earth_frame_, base_frame_, enu_frame_, platform_frame_, platform_nav_frame_,
       globe_frame_, globe_vehicle_frame_;
