@@ -47,14 +47,17 @@ int main(int argc, char** argv) {
     const int before = got;
     const auto t0 = std::chrono::steady_clock::now();
     out.publish(m);
-    while (got == before && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable();
+    while (got == before && ros::ok())
+      ros::getGlobalCallbackQueue()->callAvailable();
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    if (i >= 200) rtt.push_back(us);
+    if (i >= 200)
+      rtt.push_back(us);
   }
   std::sort(rtt.begin(), rtt.end());
   double mean = 0;
-  for (double r : rtt) mean += r;
+  for (double r : rtt)
+    mean += r;
   mean /= rtt.size();
   std::printf("one_way_median_us %.2f\none_way_mean_us %.2f\nround_trips %zu\n",
               rtt[rtt.size() / 2] / 2, mean / 2, rtt.size());
