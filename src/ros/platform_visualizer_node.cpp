@@ -578,7 +578,7 @@ void PlatformVisualizerNode::addDeviceLabels(visualization_msgs::MarkerArray* a)
     auto m = marker(joint_prefix_ + l.link, ros::Time(), "devices", id++,
                     visualization_msgs::Marker::TEXT_VIEW_FACING);
     m.pose.position.z = l.dz;
-    m.scale.z = 0.045 * arrow_length_;
+    m.scale.z = 0.065 * arrow_length_;
     m.color = kText;
     m.text = l.text;
     a->markers.push_back(m);
