@@ -75,6 +75,9 @@ platform_visualizer:         # not part of the loop: it has none of the common p
   globe_marker_size: 0.002   # globe units: line widths, dots, text
   arrow_length: 0.40         # m, [0.01, 100]: the verticals' arrows in the close-up
   apparent_vertical_gain: 1.0  # [1, 1e4]: exaggeration of the pendulums' angles (display only)
+  housing_angle_gain: 1.0    # [1, 1e4]: exaggeration of the housings' precession in the
+                             #   JointState it publishes, so in the tf tree (display only;
+                             #   view.launch: 20); the close-up's text gives the true angles
   labels: true               # the numbers of the seed's Fig. 3 (1-14, platform) on the bodies
   stale_timeout: 2.0         # s of wall time, [0.1, 3600]: without a new step, say what is missing
   queue_size: 5              # [1, 1000]: subscriber queues (small: a slow viewer drops steps)

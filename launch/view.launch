@@ -3,6 +3,7 @@
      tracks, position error, tilt).
   roslaunch free_azimuth_ins view.launch [scenario:=<file>] [realtime_factor:=60]
             [view:=both|platform|globe] [output_dir:=<dir>] [composed:=true] [interval:=0.1]
+            [housing_gain:=20]
   scenario: default config/scenarios/ship_watch.yaml (2 h of a rolling, turning ship).
   realtime_factor: paces the suite (60: a ship's turns at a watchable speed; the roll sway is
     quicker to watch at 5 or 10).
@@ -23,6 +24,9 @@
   <arg name="rviz" default="true"/>
   <!-- Extra rviz options, e.g. the full-screen option (only the render area: scripts/make_screenshots.py). -->
   <arg name="rviz_args" default=""/>
+  <!-- The housings' precession (a fraction of a degree) drawn 20 times larger, so that the pairs
+       are seen to turn; the close-up's text gives the true angles. 1: true to scale. -->
+  <arg name="housing_gain" default="20"/>
 
   <include file="$(find free_azimuth_ins)/launch/simulate.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -40,5 +44,6 @@
     <arg name="joint_prefix" value="$(arg joint_prefix)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="rviz_args" value="$(arg rviz_args)"/>
+    <arg name="housing_gain" value="$(arg housing_gain)"/>
   </include>
 </launch>

@@ -14,6 +14,8 @@
   <arg name="joint_prefix" default=""/>
   <arg name="rviz" default="true"/>
   <arg name="rviz_args" default=""/>
+  <!-- Exaggeration of the housings' precession in the picture (display only). -->
+  <arg name="housing_gain" default="1"/>
   <!-- A misspelt view stops roslaunch here with this arg's name in the message. -->
   <arg name="view_must_be_both_platform_or_globe"
        value="$(eval view in ('both', 'platform', 'globe') or view_must_be_both_platform_or_globe)"/>
@@ -33,6 +35,7 @@
         output="screen" required="true">
     <param name="interval" value="$(arg interval)" type="double"/>
     <param name="joint_prefix" value="$(arg joint_prefix)"/>
+    <param name="housing_angle_gain" value="$(arg housing_gain)" type="double"/>
   </node>
 
   <group if="$(arg rviz)">

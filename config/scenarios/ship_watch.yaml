@@ -1,9 +1,11 @@
 # A ship to watch in rviz (launch/view.launch): 2 h from the Gulf of Lion, turning often, with
 # a heavy roll sway (10 deg) so that the gimbals visibly move while the platform stays level.
-# The ideal scheme: the computed track lies on the true one (micrometres apart).
+# Friction in the gimbal bearings: the power stabilisation holds the platform, and the gyro
+# pairs precess against the friction torque (up to 0.12 deg, each pair's housings in opposite
+# senses), which costs the navigation some metres over the 2 h (6.5 m). Otherwise ideal.
 # Every key is documented in REFERENCE.yaml.
 name: ship_watch
-description: Ship, 12 m/s from 43 N 5 E, turns and a heavy roll sway, 2 h, 50 Hz, ideal scheme
+description: Ship, 12 m/s from 43 N 5 E, turns and a heavy roll sway, gimbal friction, 2 h, 50 Hz
 duration: 7200           # s
 loop_rate: 50            # Hz
 output_interval: 10      # s between rows of results.csv
@@ -24,6 +26,11 @@ route:
     - {type: great_circle, duration: 1200}
     - {type: turn, heading_change_deg: 120, rate_deg_s: 0.5}
     - {type: great_circle, duration: 1500}
+scheme:
+  gyro:
+    stabilisation:
+      viscous_friction: 0.5     # N m s/rad: bearings of the gimbal axes
+      coulomb_friction: 0.05    # N m
 initial:
   platform_azimuth_deg: 0.0
 navigation:

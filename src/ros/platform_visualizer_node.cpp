@@ -229,6 +229,7 @@ PlatformVisualizerNode::PlatformVisualizerNode(const ros::NodeHandle& nh,
   vertical_gain_ = params_.number("apparent_vertical_gain", 1.0, 1.0, 1e4);
   stale_timeout_ = params_.number("stale_timeout", 2.0, 0.1, 3600.0);
   labels_ = params_.boolean("labels", true);
+  housing_gain_ = params_.number("housing_angle_gain", 1.0, 1.0, 1e4);
   const int queue = params_.integer("queue_size", 5, 1, 1000);
   const std::string prefix = params_.text("joint_prefix", "");
   joint_prefix_ = prefix;
@@ -476,6 +477,8 @@ void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::
     const boost::shared_ptr<sensor_msgs::JointState> js(new sensor_msgs::JointState);
     js->header.stamp = s.stamp;
     appendPlatformJoints(joint_prefix_, s.platform, js.get());
+    for (size_t i = 3; i < 6; ++i)  // housings 1, 3, 5 (and their mimics): display only
+      js->position[i] *= housing_gain_;
     appendPendulumJoints(joint_prefix_, s.theta, s.psi, js.get());
     js->velocity.clear();
     joints_pub_.publish(js);
@@ -533,7 +536,11 @@ void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::
     m.pose.position = point(Vector3d(0.0, 0.0, 1.35 * L));
     m.scale.z = 0.065 * L;
     m.color = kText;
-    m.text = clock(s.t) + (step == last_step_ ? " (run finished)" : "") +
+    const Vector3d dev = (s.platform.precession - Vector3d::Constant(M_PI / 2)) * kDegPerRad;
+    m.text = clock(s.t) + (step == last_step_ ? " (run finished)" : "") + "\n" +
+             "precession of the pairs 1-2, 3-4, 5-6: " + fmt("%.3f, ", dev.x()) +
+             fmt("%.3f, ", dev.y()) + fmt("%.3f deg", dev.z()) +
+             (housing_gain_ != 1.0 ? fmt(" (housings drawn x%g)", housing_gain_) : "") +
              (note.empty() ? "" : "\n" + note);
     close_up.markers.push_back(m);
   }

@@ -111,6 +111,7 @@ class PlatformVisualizerNode {
   double arrow_length_ = 0.40;        // m
   double vertical_gain_ = 1.0;        // exaggeration of the apparent verticals' angles (display)
   bool labels_ = true;                // Fig. 3's numbers on the bodies
+  double housing_gain_ = 1.0;         // exaggeration of the housings' precession (display only)
   double stale_timeout_ = 2.0;        // s of wall time without a complete step: say what is missing
   std::string earth_frame_, base_frame_, enu_frame_, platform_frame_, platform_nav_frame_,
       globe_frame_, globe_vehicle_frame_;
