@@ -1,7 +1,7 @@
 # A ship to watch in rviz (launch/view.launch): 2 h from the Gulf of Lion, turning often, with
 # a heavy roll sway (10 deg) so that the gimbals visibly move while the platform stays level.
 # Friction in the gimbal bearings: the power stabilisation holds the platform, and the gyro
-# pairs precess against the friction torque (up to 0.12 deg, each pair's housings in opposite
+# pairs precess against the friction torque (up to 0.48 deg, each pair's housings in opposite
 # senses), which costs the navigation some metres over the 2 h (6.5 m). Otherwise ideal.
 # Every key is documented in REFERENCE.yaml.
 name: ship_watch
