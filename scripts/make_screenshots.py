@@ -11,7 +11,6 @@ package built and sourced (scripts/setup.sh; source build/devel/setup.bash).
 """
 import argparse
 import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -21,17 +20,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "test", "rostest"))
 import screenshot_utils as shots  # noqa: E402
+import suite_test_utils as util  # noqa: E402
 
 MODEL = ["housings_1_2_red", "housings_3_4_green", "housings_5_6_gold", "platform_blue"]
 TRACKS = ["track_true_green", "track_nav_orange"]
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def main():
@@ -43,7 +35,7 @@ def main():
     p.add_argument("--out", default=os.path.join(ROOT, "doc", "images"))
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    port = free_port()
+    port = util.free_port()
     os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
     import rospy
     from free_azimuth_ins.msg import NavigationErrors

@@ -29,7 +29,6 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -43,35 +42,13 @@ import yaml
 from free_azimuth_ins.msg import NavigationSolution
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "test", "rostest"))
+import suite_test_utils as util  # noqa: E402
 TOPICS = ["/integrators/moments", "/nav/solution", "/nav/solution_sample"]
 
 
 def say(fmt, *args):
     print("benchmark_replay: " + (fmt % args if args else fmt), flush=True)
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    p = s.getsockname()[1]
-    s.close()
-    return p
-
-
-def fields(m):
-    """The message's content as plain values, without header.seq."""
-    out = []
-    for name in m.__slots__:
-        v = getattr(m, name)
-        if name == "header":
-            out.append((v.stamp.secs, v.stamp.nsecs, v.frame_id))
-        elif hasattr(v, "__slots__"):
-            out.append(fields(v))
-        elif isinstance(v, (list, tuple)):
-            out.append(tuple(v))
-        else:
-            out.append(v)
-    return tuple(out)
 
 
 def record(hours, rate, rtf, out_dir, env, port):
@@ -140,19 +117,9 @@ def replay(bag, env, port, log_path, limit):
     """Replays the navigation computer on `bag` with a subscriber on its samples; returns the
     wall time (including start-up), the node's log, the samples, their arrival times and
     rosbag play's peak memory."""
-    master = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    master = util.start_master(port, env)
     try:
         os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
-        end = time.time() + 30
-        while True:
-            try:
-                socket.create_connection(("localhost", port), timeout=1).close()
-                break
-            except OSError:
-                if time.time() > end:
-                    raise
-                time.sleep(0.1)
         # Before replay.launch sets /use_sim_time: this node keeps wall time (no /clock).
         rospy.init_node("benchmark_replay", disable_signals=True)
         got, arrival, lock = [], [], threading.Lock()
@@ -201,7 +168,7 @@ def main():
     a = p.parse_args()
     rtf = a.record_rtf if a.record_rtf is not None else 7000.0 / a.rate
     tmp = tempfile.mkdtemp(prefix="fai_replay_bench_")
-    port = free_port()
+    port = util.free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     try:
         if a.bag:
@@ -247,10 +214,10 @@ def main():
         b.close()
         steps = [m.step for m in got]
         unequal = [m.step for m in got if m.step not in recorded or
-                   fields(m) != fields(recorded[m.step])]
+                   util.fields(m) != util.fields(recorded[m.step])]
         complete = steps == sorted(recorded) and bool(steps)
         last_ok = bool(got and last_rec and got[-1].step == last == last_rec[-1].step and
-                       fields(got[-1]) == fields(last_rec[-1]))
+                       util.fields(got[-1]) == util.fields(last_rec[-1]))
         ok = complete and not unequal and last_ok and done
         say("check: %d replayed samples of %d recorded%s, %d unequal; last replayed solution "
             "(step %s) equal to the last recorded /nav/solution (step %s): %s -> %s "

@@ -18,7 +18,6 @@ import argparse
 import os
 import re
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -26,17 +25,11 @@ import threading
 import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "test", "rostest"))
+import suite_test_utils as util  # noqa: E402
 BIN = os.path.join(ROOT, "build", "devel", "lib", "free_azimuth_ins")
 NODES = ["vehicle_motion", "gyro_platform", "pendulum_sensors", "correction_integrators",
          "navigation_computer", "nav_error_monitor", "composed_suite"]
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    p = s.getsockname()[1]
-    s.close()
-    return p
 
 
 def summary(path):
@@ -100,12 +93,10 @@ def memory_table(samples):
 
 
 def latency():
-    port = free_port()
+    port = util.free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
-    core = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    core = util.start_master(port, env)
     try:
-        time.sleep(3)
         pong = subprocess.Popen([os.path.join(BIN, "topic_latency"), "pong"], env=env)
         out = subprocess.run([os.path.join(BIN, "topic_latency"), "ping", "5000"], env=env,
                              stdout=subprocess.PIPE, text=True, check=True).stdout

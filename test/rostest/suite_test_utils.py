@@ -2,6 +2,7 @@
 import filecmp
 import os
 import shutil
+import socket
 import subprocess
 import tempfile
 import time
@@ -72,3 +73,45 @@ def scenario_steps(path):
     last = int(round(float(s["duration"]) * rate))
     stride = max(1, int(round(float(s.get("output_interval", 1.0)) * rate)))
     return last, stride, 1.0 / rate
+
+
+def free_port():
+    """A TCP port free now, for a master of one's own (roslaunch -p)."""
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def fields(m):
+    """A message's content as plain values, without header.seq (which the recorder zeroes):
+    equal tuples mean equal messages, bit for bit."""
+    out = []
+    for name in m.__slots__:
+        v = getattr(m, name)
+        if name == "header":
+            out.append((v.stamp.secs, v.stamp.nsecs, v.frame_id))
+        elif hasattr(v, "__slots__"):
+            out.append(fields(v))
+        elif isinstance(v, (list, tuple)):
+            out.append(tuple(v))
+        else:
+            out.append(v)
+    return tuple(out)
+
+
+def start_master(port, env, timeout=30.0):
+    """A ROS master of one's own on `port` (rosmaster --core), once it accepts connections."""
+    master = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    end = time.time() + timeout
+    while True:
+        try:
+            socket.create_connection(("localhost", port), timeout=1).close()
+            return master
+        except OSError:
+            if time.time() > end or master.poll() is not None:
+                master.terminate()
+                raise RuntimeError("no ROS master came up on port %d" % port)
+            time.sleep(0.1)

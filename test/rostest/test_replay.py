@@ -26,22 +26,6 @@ import suite_test_utils as util  # noqa: E402
 FIXTURE = util.package_path("test", "fixtures", "short_ship.yaml")
 
 
-def fields(m):
-    """The message's content as plain values, without header.seq."""
-    out = []
-    for name in m.__slots__:
-        v = getattr(m, name)
-        if name == "header":
-            out.append((v.stamp.secs, v.stamp.nsecs, v.frame_id))
-        elif hasattr(v, "__slots__"):
-            out.append(fields(v))
-        elif isinstance(v, (list, tuple)):
-            out.append(tuple(v))
-        else:
-            out.append(v)
-    return tuple(out)
-
-
 class Replay(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -83,7 +67,7 @@ class Replay(unittest.TestCase):
         recorded = [m for _, m, _ in rosbag.Bag(self.bag).read_messages(topics=[recorded_topic])]
         self.assertEqual([m.step for m in got], [m.step for m in recorded])
         for a, b in zip(got, recorded):
-            self.assertEqual(fields(a), fields(b), "step %d differs" % a.step)
+            self.assertEqual(util.fields(a), util.fields(b), "step %d differs" % a.step)
         return len(got)
 
     def test_navigation_computer_reproduces_its_recorded_solution(self):
