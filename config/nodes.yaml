@@ -15,7 +15,6 @@ common:                      # every node of the loop (vehicle_motion ... nav_er
                              #   (on /diagnostics and the log); a replay then stops with it
   startup_timeout: 60.0      # s, [0.1, 3600]: the same before the first step
   exit_when_done: false      # leave once the last step is done (replay.launch sets it)
-  tcp_nodelay: true          # TCP_NODELAY on the loop's subscriptions (replays: false)
   immediate_delivery: true   # run data callbacks where the message arrives (the lockstep's
                              #   speed; false: through roscpp's callback queue)
   queue_size: 100000         # messages, [10, 1e7]: subscriber queue of the loop's inputs

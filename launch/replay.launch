@@ -44,7 +44,6 @@
       <remap from="monitor/course" to="/monitor/course"/>
       <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
-      <param name="tcp_nodelay" value="false"/>
     </node>
     <node if="$(eval node == 'correction_integrators')" pkg="free_azimuth_ins"
           type="correction_integrators" name="correction_integrators" output="screen"
@@ -52,7 +51,6 @@
       <remap from="pendulums/angles" to="/pendulums/angles"/>
       <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
-      <param name="tcp_nodelay" value="false"/>
       <param name="moments_subscribers" value="$(arg consumers)"/>
     </node>
     <node if="$(eval node == 'pendulum_sensors')" pkg="free_azimuth_ins" type="pendulum_sensors"
@@ -61,7 +59,6 @@
       <remap from="platform/state" to="/platform/state"/>
       <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
-      <param name="tcp_nodelay" value="false"/>
       <param name="angles_subscribers" value="$(arg consumers)"/>
     </node>
     <node if="$(eval node == 'gyro_platform')" pkg="free_azimuth_ins" type="gyro_platform"
@@ -70,7 +67,6 @@
       <remap from="integrators/moments" to="/integrators/moments"/>
       <param name="sample_subscribers" value="$(arg sample_subscribers)"/>
       <param name="exit_when_done" value="true"/>
-      <param name="tcp_nodelay" value="false"/>
       <param name="state_subscribers" value="$(arg consumers)"/>
     </node>
   </group>

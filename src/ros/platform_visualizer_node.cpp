@@ -331,13 +331,13 @@ void PlatformVisualizerNode::onTruth(const VehicleTruth::ConstPtr& m) {
 }
 
 void PlatformVisualizerNode::onPlatform(const PlatformState::ConstPtr& m) {
+  Sample* s = slot(static_cast<int64_t>(m->step), kPlatform);
+  if (!s)
+    return;  // off the grid: not converted at all
   PlatformStep p;
   std::string bad;
   if (!fromMsg(*m, &p, &bad))
     return;  // the suite reports it; nothing to draw
-  Sample* s = slot(static_cast<int64_t>(m->step), kPlatform);
-  if (!s)
-    return;
   s->have |= kPlatform;
   s->q_PtoI = p.q_PtoI.normalized();
   s->platform = p;

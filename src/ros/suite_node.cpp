@@ -85,7 +85,6 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   stall_timeout_ = params_.number("stall_timeout", 5.0, 0.1, 3600.0);
   startup_timeout_ = params_.number("startup_timeout", 60.0, 0.1, 3600.0);
   exit_when_done_ = params_.boolean("exit_when_done", false);
-  tcp_nodelay_ = params_.boolean("tcp_nodelay", true);
   ros::param::get(topics::kRealtimeParam, realtime_factor_);
   requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
   input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;

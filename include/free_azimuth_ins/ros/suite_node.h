@@ -103,9 +103,8 @@ class SuiteNode {
       then();
     });
     so.callback_queue = data_queue_;  // null: the node handle's queue
-    // The loop is a chain of small messages, each waiting for the last: no Nagle delays. A
-    // replay (~tcp_nodelay false) waits for nothing and may let TCP batch its inputs.
-    so.transport_hints = ros::TransportHints().tcpNoDelay(tcp_nodelay_);
+    // The loop is a chain of small messages, each waiting for the last: no Nagle delays.
+    so.transport_hints = ros::TransportHints().tcpNoDelay();
     return nh_.subscribe(so);
   }
   // Sample steps (every output_interval, and the last).
@@ -145,7 +144,6 @@ class SuiteNode {
   }
   std::set<std::string> recorded_;
   bool exit_when_done_ = false;  // replays: stop once done (and acknowledged, if consumed)
-  bool tcp_nodelay_ = true;      // on the loop's inputs (~tcp_nodelay)
   double stallTimeout() const {
     return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
   }
