@@ -37,35 +37,43 @@ catkin_package(
 # ---------------------------------------------------------------------------------------------
 # The physics library: Eigen only, no ROS.
 add_library(free_azimuth_ins_core
-  src/lib/rotation.cpp
-  src/lib/earth.cpp
-  src/lib/route.cpp
-  src/lib/leg_route.cpp
-  src/lib/vehicle_motion.cpp
-  src/lib/gimbals.cpp
-  src/lib/gyro_platform.cpp
-  src/lib/pendulums.cpp
-  src/lib/correction_integrators.cpp
-  src/lib/navigation_computer.cpp
-  src/lib/error_monitor.cpp
-  src/lib/sampled_route.cpp
-  src/lib/track_file.cpp
-  src/lib/scenario.cpp
-  src/lib/closed_loop.cpp
-  src/lib/reference_model.cpp
-  src/lib/meridian_scheme.cpp
-  src/lib/perturbation_model.cpp
-  src/lib/frequency_fit.cpp
+  src/lib/math/rotation.cpp
+  src/lib/math/earth.cpp
+  src/lib/routes/route.cpp
+  src/lib/routes/leg_route.cpp
+  src/lib/routes/sampled_route.cpp
+  src/lib/routes/track_file.cpp
+  src/lib/scheme/exchange.cpp
+  src/lib/scheme/vehicle_motion.cpp
+  src/lib/scheme/gimbals.cpp
+  src/lib/scheme/gyro_platform.cpp
+  src/lib/scheme/pendulum_sensors.cpp
+  src/lib/scheme/correction_integrators.cpp
+  src/lib/scheme/navigation_computer.cpp
+  src/lib/scheme/nav_error_monitor.cpp
+  src/lib/config/scenario.cpp
+  src/lib/loop/closed_loop.cpp
 )
 target_include_directories(free_azimuth_ins_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 set_target_properties(free_azimuth_ins_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Analysis models that only the tests, benchmarks and reports use (chapter I's meridian scheme,
+# chapter III's perturbation model, the frequency fit, the continuous reference model); the
+# nodes do not link them.
+add_library(free_azimuth_ins_analysis
+  src/analysis/reference_model.cpp
+  src/analysis/meridian_scheme.cpp
+  src/analysis/perturbation_model.cpp
+  src/analysis/frequency_fit.cpp
+)
+target_link_libraries(free_azimuth_ins_analysis PUBLIC free_azimuth_ins_core)
+
 # Scenario files, results and the batch run (adds yaml-cpp; still no ROS).
 add_library(free_azimuth_ins_config
-  src/lib/yaml_reader.cpp
-  src/lib/scenario_yaml.cpp
-  src/lib/results.cpp
-  src/lib/batch_run.cpp
+  src/lib/config/yaml_reader.cpp
+  src/lib/config/scenario_yaml.cpp
+  src/lib/config/results.cpp
+  src/lib/loop/batch_run.cpp
 )
 target_link_libraries(free_azimuth_ins_config PUBLIC free_azimuth_ins_core yaml-cpp)
 set_target_properties(free_azimuth_ins_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -102,7 +110,7 @@ target_link_libraries(composed_suite free_azimuth_ins_ros)
 # ---------------------------------------------------------------------------------------------
 # Benchmarks (print figures; not part of the test run).
 add_executable(benchmark_loop test/benchmarks/benchmark_loop.cpp)
-target_link_libraries(benchmark_loop free_azimuth_ins_config)
+target_link_libraries(benchmark_loop free_azimuth_ins_config free_azimuth_ins_analysis)
 add_executable(topic_latency test/benchmarks/topic_latency.cpp)
 target_link_libraries(topic_latency free_azimuth_ins_ros)
 
@@ -142,7 +150,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t ${FAI_GTESTS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.cpp)
       catkin_add_gtest(${t} test/${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-      target_link_libraries(${t} free_azimuth_ins_config gtest_main)
+      target_link_libraries(${t} free_azimuth_ins_config free_azimuth_ins_analysis gtest_main)
       target_include_directories(${t} PRIVATE test)
     endif()
   endforeach()

@@ -43,7 +43,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 # --------------------------------------------------------------------------------------------
-# Constants and defaults (the simulator's own defaults, include/free_azimuth_ins/earth.h)
+# Constants and defaults (the simulator's own defaults, include/free_azimuth_ins/math/earth.h)
 
 DEFAULT_R = 6371000.0  # m, radius of the sphere S
 DEFAULT_U = 7.292115e-5  # rad/s, Earth's spin rate
@@ -169,7 +169,7 @@ BAG_TOPICS = {
 }
 
 # Each column of results.csv from the bag: (topic, value of the message), in the CSV's order
-# and units, exactly as ResultsCsv::write (src/lib/results.cpp) computes it: degrees are the
+# and units, exactly as ResultsCsv::write (src/lib/config/results.cpp) computes it: degrees are the
 # radians times RAD2DEG, one multiplication in double, so the columns are the same doubles.
 BAG_COLUMNS = (
     ("t", "/vehicle/truth_sample", lambda m: m.t),

@@ -3,8 +3,8 @@
 // 1 and sqrt(1 + v^2/gR) in units of sqrt(g/R), with g = j - v^2/R (3.17). The measured
 // frequencies (least-squares sinusoid fits of the tilt components along and across the track)
 // must match within 0.5% at 0, 3000 and 7000 m/s.
-#include "free_azimuth_ins/frequency_fit.h"
-#include "free_azimuth_ins/perturbation_model.h"
+#include "free_azimuth_ins/analysis/frequency_fit.h"
+#include "free_azimuth_ins/analysis/perturbation_model.h"
 #include "test_helpers.h"
 
 using namespace fai_test;

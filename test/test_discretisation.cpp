@@ -7,9 +7,9 @@ using namespace fai_test;
 
 namespace {
 double finalError(Scenario s, double rate, int order, bool moments_only) {
+  EXPECT_TRUE(exchangeOrderFromInt(order, &s.exchange_order));
   s.loop_rate = rate;
   s.output_interval = 1.0 / rate;
-  s.exchange_order = order;
   s.exchange_moments_only = moments_only;
   return runLoop(s).final_pos;
 }

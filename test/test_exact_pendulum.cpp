@@ -3,7 +3,7 @@
 // agree with a second method: the continuous-time reference (DP45, tight tolerance, reading
 // the truth directly). model.md's independent model: a ship at 10 m/s from 45 N peaks at
 // 6.3e-6 rad of tilt and 40 m of position error over 24 h.
-#include "free_azimuth_ins/reference_model.h"
+#include "free_azimuth_ins/analysis/reference_model.h"
 #include "test_helpers.h"
 
 using namespace fai_test;
@@ -29,7 +29,7 @@ Peaks loopPeaks(const Scenario& s, std::vector<double>* pos_every_10s) {
 
 TEST(ExactPendulum, ShipWithTurnsAgreesWithTheContinuousReference) {
   Scenario s = shipWithTurns(24);
-  s.pendulum.model = PendulumSpec::Model::kExact;
+  s.pendulum.model = PendulumSensorsSpec::Model::kExact;
   std::vector<double> loop_pos;
   const Peaks lp = loopPeaks(s, &loop_pos);
   ContinuousReference ref(makeLoopSetup(s));
@@ -60,7 +60,7 @@ TEST(ExactPendulum, StraightShipMatchesTheIndependentModel) {
   // headings 0 to 90 deg give 38 to 43 m here.
   Scenario s = straightShip(24);
   s.loop_rate = 10;
-  s.pendulum.model = PendulumSpec::Model::kExact;
+  s.pendulum.model = PendulumSensorsSpec::Model::kExact;
   const Peaks p = loopPeaks(s, nullptr);
   std::printf("exact pendulum, straight ship: %.3f m, %.4g rad\n", p.pos, p.tilt);
   EXPECT_NEAR(p.pos, 40.0, 0.05 * 40.0);

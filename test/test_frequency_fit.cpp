@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "free_azimuth_ins/config_error.h"
-#include "free_azimuth_ins/frequency_fit.h"
+#include "free_azimuth_ins/analysis/frequency_fit.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <functional>
 
-#include "free_azimuth_ins/closed_loop.h"
-#include "free_azimuth_ins/config_error.h"
+#include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/loop/closed_loop.h"
 
 namespace fai_test {
 
-using namespace free_azimuth_ins;
+using namespace fai;
 constexpr double kDeg = M_PI / 180.0;
 
 inline LegSpec greatCircle(double duration) {

@@ -2,9 +2,9 @@
 // against an independent computation (closed forms, Eigen's own rotations, fine integration).
 #include <random>
 
-#include "free_azimuth_ins/attitude_integration.h"
-#include "free_azimuth_ins/correction_integrators.h"
-#include "free_azimuth_ins/gimbals.h"
+#include "free_azimuth_ins/math/attitude_integration.h"
+#include "free_azimuth_ins/scheme/correction_integrators.h"
+#include "free_azimuth_ins/scheme/gimbals.h"
 #include "test_helpers.h"
 
 using namespace fai_test;

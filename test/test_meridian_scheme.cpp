@@ -8,10 +8,10 @@
 #include <functional>
 #include <string>
 
-#include "free_azimuth_ins/config_error.h"
-#include "free_azimuth_ins/meridian_scheme.h"
+#include "free_azimuth_ins/analysis/meridian_scheme.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 
@@ -118,7 +118,7 @@ TEST(MeridianScheme, SchulerTunedAlphaStaysZero) {
   // The bound can fail: with every exchanged signal held constant over the step the error is
   // first order in h (about (h/2) k^2 (s''/g) T ~ 1e-7 rad over a 2-min acceleration).
   MeridianSchemeSpec zoh;
-  zoh.exchange_order = 0;
+  zoh.exchange_order = ExchangeOrder::kZeroOrderHold;
   MeridianScheme held(zoh, profile);
   const double max_held = maxAbsAlpha(held.run(kRunEnd, kSample));
   std::printf("[ figures  ] tuned, 100 Hz, zero-order hold: max |alpha| = %.3e rad\n", max_held);
@@ -298,7 +298,6 @@ TEST(MeridianConfig, BadInputNamesTheField) {
       {"meridian.scheme.psi0", [&](auto& s) { s.psi0 = inf; }},
       {"meridian.scheme.loop_rate", [](auto& s) { s.loop_rate = 0.0; }},
       {"meridian.scheme.loop_rate", [&](auto& s) { s.loop_rate = nan; }},
-      {"meridian.scheme.exchange_order", [](auto& s) { s.exchange_order = 2; }},
   };
   EXPECT_EQ(fieldRejected(schemeWith([](auto&) {})), "");
   for (const auto& [field, edit] : bad) {

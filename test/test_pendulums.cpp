@@ -1,13 +1,13 @@
-// Pendulums 7 and 8: the equilibrium angles' signs and forms ((2.29)-(2.33)), and the optional
-// second-order dynamics against the closed-form step response of a damped oscillator.
-#include "free_azimuth_ins/pendulums.h"
+// PendulumSensors 7 and 8: the equilibrium angles' signs and forms ((2.29)-(2.33)), and the
+// optional second-order dynamics against the closed-form step response of a damped oscillator.
+#include "free_azimuth_ins/scheme/pendulum_sensors.h"
 #include "test_helpers.h"
 
 using namespace fai_test;
 
 namespace {
-TruthStep forceStep(int64_t k, double h, const Vector3d& f_I) {
-  TruthStep t;
+VehicleTruth forceStep(int64_t k, double h, const Vector3d& f_I) {
+  VehicleTruth t;
   t.step = k;
   t.t = k * h;
   t.h = h;
@@ -15,8 +15,8 @@ TruthStep forceStep(int64_t k, double h, const Vector3d& f_I) {
   t.f_I = StepPoly3::constant(h, f_I);
   return t;
 }
-PlatformStep fixedPlatform(int64_t k, double h, const Matrix3d& C_PtoI) {
-  PlatformStep p;
+PlatformState fixedPlatform(int64_t k, double h, const Matrix3d& C_PtoI) {
+  PlatformState p;
   p.step = k;
   p.t = k * h;
   p.h = h;
@@ -26,13 +26,13 @@ PlatformStep fixedPlatform(int64_t k, double h, const Matrix3d& C_PtoI) {
 }
 }  // namespace
 
-TEST(Pendulums, EquilibriumSignsFollowFigures5And6) {
+TEST(PendulumSensors, EquilibriumSignsFollowFigures5And6) {
   // A platform tilted by a about x under an upward specific force g: pendulum 7 reads -a
   // (its bob y_c1 = rho sin theta swings toward the low side), pendulum 8 reads 0; tilted
   // about y by b: pendulum 8 reads -b.
-  PendulumSpec exact;
-  exact.model = PendulumSpec::Model::kExact;
-  PendulumSpec small;
+  PendulumSensorsSpec exact;
+  exact.model = PendulumSensorsSpec::Model::kExact;
+  PendulumSensorsSpec small;
   const double g = small.g, a = 0.01;
   const Vector3d f_I(0, 0, g);
   Eigen::Vector2d e = pendulumEquilibrium(exact, Rx(a).transpose() * f_I);
@@ -50,28 +50,28 @@ TEST(Pendulums, EquilibriumSignsFollowFigures5And6) {
   EXPECT_DOUBLE_EQ(x.y(), std::atan2(0.3, 9.7));
 }
 
-TEST(Pendulums, SecondOrderStepResponseMatchesTheDampedOscillator) {
+TEST(PendulumSensors, SecondOrderStepResponseMatchesTheDampedOscillator) {
   // Start at rest at equilibrium 0; at t = 0 the horizontal specific force jumps so that the
   // equilibrium becomes theta1. Then theta(t) = theta1 (1 - e^{-z w t} (cos wd t +
   // z / sqrt(1 - z^2) sin wd t)).
-  PendulumSpec spec;
-  spec.model = PendulumSpec::Model::kExact;
-  spec.dynamics = PendulumSpec::Dynamics::kSecondOrder;
+  PendulumSensorsSpec spec;
+  spec.model = PendulumSensorsSpec::Model::kExact;
+  spec.dynamics = PendulumSensorsSpec::Dynamics::kSecondOrder;
   spec.period = 2.0;
   spec.damping = 0.3;
   const double h = 0.01;
-  Pendulums p(spec, h);
+  PendulumSensors p(spec, h);
   const Vector3d f1(0, -0.5, 9.8);
   const double theta1 = std::atan2(0.5, 9.8);
   // Step 0 sees the level force (initialises at rest at 0), every later step the new force;
   // to make the jump happen exactly at t = 0, feed the new force already in step 0's polynomial.
-  TruthStep t0 = forceStep(0, h, Vector3d(0, 0, 9.8));
+  VehicleTruth t0 = forceStep(0, h, Vector3d(0, 0, 9.8));
   t0.f_I = StepPoly3::constant(h, f1);
   p.update(fixedPlatform(0, h, Matrix3d::Identity()), t0);
   const double w = 2 * M_PI / spec.period, z = spec.damping, wd = w * std::sqrt(1 - z * z);
   double worst = 0;
   for (int64_t k = 1; k <= 600; ++k) {
-    const PendulumStep out =
+    const PendulumAngles out =
         p.update(fixedPlatform(k, h, Matrix3d::Identity()), forceStep(k, h, f1));
     const double t = k * h;
     const double ref =
@@ -83,18 +83,18 @@ TEST(Pendulums, SecondOrderStepResponseMatchesTheDampedOscillator) {
   EXPECT_LT(worst, 1e-8);
 }
 
-TEST(Pendulums, BiasAddsAndTheStepPolynomialKeepsTheIntegral) {
-  PendulumSpec spec;
+TEST(PendulumSensors, BiasAddsAndTheStepPolynomialKeepsTheIntegral) {
+  PendulumSensorsSpec spec;
   spec.bias_theta = 1e-4;
   spec.bias_psi = -2e-4;
   const double h = 0.1;
-  Pendulums p(spec, h);
+  PendulumSensors p(spec, h);
   // A platform turning about z at 0.5 rad/s under a horizontal specific force along x of I:
   // theta(t) = -f_y/g = (0.2/g) sin(0.5 t), psi = (0.2/g) cos(0.5 t).
-  PlatformStep plat = fixedPlatform(0, h, Matrix3d::Identity());
+  PlatformState plat = fixedPlatform(0, h, Matrix3d::Identity());
   plat.rotvec_P = StepPoly3::taylor(h, Vector3d::Zero(), Vector3d(0, 0, 0.5));
-  TruthStep tr = forceStep(0, h, Vector3d(0.2, 0, 9.81));
-  const PendulumStep out = p.update(plat, tr);
+  VehicleTruth tr = forceStep(0, h, Vector3d(0.2, 0, 9.81));
+  const PendulumAngles out = p.update(plat, tr);
   EXPECT_NEAR(out.theta, 1e-4, 1e-18);
   EXPECT_NEAR(out.psi, 0.2 / 9.81 - 2e-4, 1e-17);
   const double A = 0.2 / 9.81;
@@ -104,14 +104,14 @@ TEST(Pendulums, BiasAddsAndTheStepPolynomialKeepsTheIntegral) {
   EXPECT_NEAR(out.angles.integral(1.0).y(), int_psi, 1e-17);
 }
 
-TEST(Pendulums, RejectsBadSpecs) {
-  PendulumSpec s;
+TEST(PendulumSensors, RejectsBadSpecs) {
+  PendulumSensorsSpec s;
   s.g = 0;
-  EXPECT_THROW(Pendulums(s, 0.01), ConfigError);
-  s = PendulumSpec();
+  EXPECT_THROW(PendulumSensors(s, 0.01), ConfigError);
+  s = PendulumSensorsSpec();
   s.period = -1;
-  EXPECT_THROW(Pendulums(s, 0.01), ConfigError);
-  s = PendulumSpec();
+  EXPECT_THROW(PendulumSensors(s, 0.01), ConfigError);
+  s = PendulumSensorsSpec();
   s.bias_theta = std::nan("");
-  EXPECT_THROW(Pendulums(s, 0.01), ConfigError);
+  EXPECT_THROW(PendulumSensors(s, 0.01), ConfigError);
 }

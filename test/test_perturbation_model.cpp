@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "free_azimuth_ins/config_error.h"
-#include "free_azimuth_ins/frequency_fit.h"
-#include "free_azimuth_ins/perturbation_model.h"
+#include "free_azimuth_ins/analysis/frequency_fit.h"
+#include "free_azimuth_ins/analysis/perturbation_model.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 

@@ -1,7 +1,7 @@
 // The gyro-platform plant against closed forms of precession theory: (2.19) for the platform
 // rate, (2.4) for the housings' precession under a disturbance torque, the power-stabilisation
 // loop's step response, and the gimbal kinematics of the suspension.
-#include "free_azimuth_ins/gyro_platform.h"
+#include "free_azimuth_ins/scheme/gyro_platform.h"
 #include "test_helpers.h"
 
 using namespace fai_test;
@@ -9,8 +9,8 @@ using namespace fai_test;
 namespace {
 
 // A truth message carrying only body motion: attitude at t_k and a constant body rate.
-TruthStep bodyMotion(int64_t k, double h, const Matrix3d& C_BtoI, const Vector3d& omega_IB_B) {
-  TruthStep t;
+VehicleTruth bodyMotion(int64_t k, double h, const Matrix3d& C_BtoI, const Vector3d& omega_IB_B) {
+  VehicleTruth t;
   t.step = k;
   t.t = k * h;
   t.h = h;
@@ -20,8 +20,8 @@ TruthStep bodyMotion(int64_t k, double h, const Matrix3d& C_BtoI, const Vector3d
   return t;
 }
 
-CorrectionStep moments(int64_t k, double h, double N12, double N34) {
-  CorrectionStep m;
+CorrectionMoments moments(int64_t k, double h, double N12, double N34) {
+  CorrectionMoments m;
   m.step = k;
   m.t = k * h;
   m.h = h;
@@ -37,11 +37,11 @@ struct Rolling {
   double h, rho;
   Rolling(const GyroPlatformSpec& spec, double h_, double rho_)
       : plant(spec, Quaterniond::Identity(), h_), h(h_), rho(rho_) {}
-  PlatformStep run(double seconds) {
-    PlatformStep out;
+  PlatformState run(double seconds) {
+    PlatformState out;
     const int64_t n = std::llround(seconds / h);
     for (int64_t k = 0; k <= n; ++k) {
-      const TruthStep t = bodyMotion(k, h, Rx(rho * k * h), Vector3d(rho, 0, 0));
+      const VehicleTruth t = bodyMotion(k, h, Rx(rho * k * h), Vector3d(rho, 0, 0));
       out = plant.output(t);
       if (k < n)
         plant.advance(moments(k, h, 0, 0), t);
@@ -62,13 +62,13 @@ TEST(Plant, PlatformRateFollows219WithTheHousingAngle) {
   const double h = 0.01, N12 = 3e-4;
   GyroPlatform plant(spec, Quaterniond::Identity(), h, Vector3d(N12, 0, 0));
   for (int64_t k = 0; k < 1000; ++k) {
-    const TruthStep t = bodyMotion(k, h, Matrix3d::Identity(), Vector3d::Zero());
+    const VehicleTruth t = bodyMotion(k, h, Matrix3d::Identity(), Vector3d::Zero());
     plant.output(t);
     plant.advance(moments(k, h, N12, 0.0), t);
   }
   const double wx = N12 / (2.0 * std::sin(M_PI / 2 + 0.2));
   EXPECT_TRUE(matricesNear(plant.attitude().toRotationMatrix(), Rx(wx * 10.0), 1e-15));
-  const PlatformStep out =
+  const PlatformState out =
       plant.output(bodyMotion(1000, h, Matrix3d::Identity(), Vector3d::Zero()));
   EXPECT_DOUBLE_EQ(out.precession.x(), M_PI / 2 + 0.2);
 }
@@ -84,9 +84,9 @@ TEST(Plant, GyroscopicCouplingOfThePairs) {
   spec.initial_precession_error = Vector3d(0.3, 0.0, 0.0);
   const double h = 0.01, N34 = -1e-3;  // omega_y = -N34 / H = 1e-3 rad/s
   GyroPlatform plant(spec, Quaterniond::Identity(), h, Vector3d(0, N34, 0));
-  PlatformStep out;
+  PlatformState out;
   for (int64_t k = 0; k <= 2000; ++k) {
-    const TruthStep t = bodyMotion(k, h, Matrix3d::Identity(), Vector3d::Zero());
+    const VehicleTruth t = bodyMotion(k, h, Matrix3d::Identity(), Vector3d::Zero());
     out = plant.output(t);
     if (k < 2000)
       plant.advance(moments(k, h, 0.0, N34), t);
@@ -105,7 +105,7 @@ TEST(Plant, DisturbanceTorquePrecessesTheHousingsWithoutMotors) {
   spec.stabilisation.enabled = false;
   spec.stabilisation.viscous_friction = 0.01;
   Rolling r(spec, 0.01, 0.1);
-  const PlatformStep out = r.run(10.0);
+  const PlatformState out = r.run(10.0);
   // e' cos e = -c_v rho / H, so sin e = -c_v rho t / H (RK4 in 0.01 s steps: error << 1e-9).
   const double expected = std::asin(-0.01 * 0.1 * 10.0 / 1.0);
   EXPECT_NEAR(out.precession.x() - M_PI / 2, expected, 1e-9);
@@ -121,10 +121,10 @@ TEST(Plant, PowerStabilisationHoldsThePickOffAgainstFriction) {
   spec.stabilisation.viscous_friction = 0.01;
   const double M = 0.01 * 0.1;
   Rolling r(spec, 0.001, 0.1);
-  const PlatformStep at_peak = r.run(0.2);
+  const PlatformState at_peak = r.run(0.2);
   EXPECT_NEAR(at_peak.precession.x() - M_PI / 2, -M * 0.2 * std::exp(-1.0), 1e-3 * M);
   Rolling r2(spec, 0.01, 0.1);
-  const PlatformStep later = r2.run(5.0);
+  const PlatformState later = r2.run(5.0);
   EXPECT_NEAR(later.precession.x() - M_PI / 2, -M * 5.0 * std::exp(-25.0), 1e-9);
   EXPECT_NEAR(later.motor_torque.x(), -M, 1e-6 * M);  // the motor carries the friction
   EXPECT_FALSE(later.motor_saturated);
@@ -136,7 +136,7 @@ TEST(Plant, GimbalAnglesAndLockWarning) {
   for (double pitch_deg : {30.0, 60.0, 85.0}) {
     GyroPlatform plant(spec, Quaterniond::Identity(), 0.01);
     // Body pitched relative to a level platform: C_PtoB = Ry(-pitch), so q2 = -pitch.
-    const PlatformStep p =
+    const PlatformState p =
         plant.output(bodyMotion(0, 0.01, Ry(pitch_deg * kDeg), Vector3d::Zero()));
     EXPECT_NEAR(p.gimbal.y(), -pitch_deg * kDeg, 1e-14);
     EXPECT_NEAR(p.gimbal_lock_margin, std::cos(pitch_deg * kDeg), 1e-14);

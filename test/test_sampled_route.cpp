@@ -1,5 +1,5 @@
 // SampledRoute: a smoothing cubic spline through sampled Up vectors, renormalised onto the sphere.
-#include "free_azimuth_ins/sampled_route.h"
+#include "free_azimuth_ins/routes/sampled_route.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <random>
 
-#include "free_azimuth_ins/config_error.h"
-#include "free_azimuth_ins/leg_route.h"
+#include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/routes/leg_route.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "free_azimuth_ins/scenario_yaml.h"
-#include "free_azimuth_ins/track_file.h"
+#include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/routes/track_file.h"
 #include "test_helpers.h"
 
 using namespace fai_test;

@@ -3,7 +3,7 @@
 // the harbour fixture's smoothed route against the noiseless track it was made from.
 // Run from the repository root (the fixtures are test/fixtures/*, see
 // scripts/make_track_fixture.py).
-#include "free_azimuth_ins/track_file.h"
+#include "free_azimuth_ins/routes/track_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,9 +16,9 @@
 #include <functional>
 #include <sstream>
 
-#include "free_azimuth_ins/config_error.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 

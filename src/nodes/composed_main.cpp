@@ -15,7 +15,7 @@
 #include "free_azimuth_ins/ros/pendulum_sensors_node.h"
 #include "free_azimuth_ins/ros/vehicle_motion_node.h"
 
-namespace fr = free_azimuth_ins::ros_io;
+namespace fr = fai::ros_io;
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "free_azimuth_ins_suite");
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     nodes.emplace_back(new fr::PendulumSensorsNode(nh, ros::NodeHandle("/pendulum_sensors")));
     nodes.emplace_back(new fr::GyroPlatformNode(nh, ros::NodeHandle("/gyro_platform")));
     nodes.emplace_back(new fr::VehicleMotionNode(nh, ros::NodeHandle("/vehicle_motion")));
-  } catch (const free_azimuth_ins::ConfigError& e) {
+  } catch (const fai::ConfigError& e) {
     ROS_FATAL("composed_suite: bad configuration: %s", e.what());
     return 2;
   } catch (const std::exception& e) {

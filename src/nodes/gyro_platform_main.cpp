@@ -3,6 +3,5 @@
 #include "free_azimuth_ins/ros/node_main.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::GyroPlatformNode>(
-      argc, argv, "gyro_platform");
+  return fai::ros_io::runNode<fai::ros_io::GyroPlatformNode>(argc, argv, "gyro_platform");
 }

@@ -4,6 +4,5 @@
 #include "free_azimuth_ins/ros/node_main.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::NavErrorMonitorNode>(
-      argc, argv, "nav_error_monitor");
+  return fai::ros_io::runNode<fai::ros_io::NavErrorMonitorNode>(argc, argv, "nav_error_monitor");
 }

@@ -4,6 +4,6 @@
 #include "free_azimuth_ins/ros/node_main.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::NavigationComputerNode>(
-      argc, argv, "navigation_computer");
+  return fai::ros_io::runNode<fai::ros_io::NavigationComputerNode>(argc, argv,
+                                                                   "navigation_computer");
 }

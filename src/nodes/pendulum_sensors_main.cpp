@@ -4,6 +4,5 @@
 #include "free_azimuth_ins/ros/pendulum_sensors_node.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::PendulumSensorsNode>(
-      argc, argv, "pendulum_sensors");
+  return fai::ros_io::runNode<fai::ros_io::PendulumSensorsNode>(argc, argv, "pendulum_sensors");
 }

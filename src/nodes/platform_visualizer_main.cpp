@@ -4,6 +4,6 @@
 #include "free_azimuth_ins/ros/platform_visualizer_node.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::PlatformVisualizerNode>(
-      argc, argv, "platform_visualizer");
+  return fai::ros_io::runNode<fai::ros_io::PlatformVisualizerNode>(argc, argv,
+                                                                   "platform_visualizer");
 }

@@ -3,6 +3,5 @@
 #include "free_azimuth_ins/ros/vehicle_motion_node.h"
 
 int main(int argc, char** argv) {
-  return free_azimuth_ins::ros_io::runNode<free_azimuth_ins::ros_io::VehicleMotionNode>(
-      argc, argv, "vehicle_motion");
+  return fai::ros_io::runNode<fai::ros_io::VehicleMotionNode>(argc, argv, "vehicle_motion");
 }

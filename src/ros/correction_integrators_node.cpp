@@ -1,12 +1,12 @@
 #include "free_azimuth_ins/ros/correction_integrators_node.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
                                                      const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "correction_integrators"),
-      integrators_(setup_.integrators, setup_.h),
+      integrators_(makeCorrectionIntegrators(setup_)),
       angles_q_(topics::kPendulums, every_step_) {
   // gyro_platform and navigation_computer.
   const int moment_subs =
@@ -14,12 +14,12 @@ CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
   const int sample_subs =
       params_.integer("sample_subscribers", links(1, topics::kMomentsSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  moments_pub_ = GatedPublisher<CorrectionMoments>(
-      nh_.advertise<CorrectionMoments>(topics::kMoments, outQueue(queue)), moment_subs);
-  sample_pub_ = GatedPublisher<CorrectionMoments>(
-      nh_.advertise<CorrectionMoments>(topics::kMomentsSample, outQueue(queue)), sample_subs);
-  angles_sub_ =
-      subscribeSteps<PendulumAngles>(topics::kPendulums, &angles_q_, queue, [this] { process(); });
+  moments_pub_ = GatedPublisher<msg::CorrectionMoments>(
+      nh_.advertise<msg::CorrectionMoments>(topics::kMoments, outQueue(queue)), moment_subs);
+  sample_pub_ = GatedPublisher<msg::CorrectionMoments>(
+      nh_.advertise<msg::CorrectionMoments>(topics::kMomentsSample, outQueue(queue)), sample_subs);
+  angles_sub_ = subscribeSteps<msg::PendulumAngles>(topics::kPendulums, &angles_q_, queue,
+                                                    [this] { process(); });
   gate(&moments_pub_);
   gate(&sample_pub_);
   finishSetup();
@@ -32,9 +32,9 @@ void CorrectionIntegratorsNode::process() {
   if (!busy.entered())
     return;  // the running loop takes what has arrived
   while (k_ <= last_step_ && angles_q_.has(k_)) {
-    const CorrectionStep c = integrators_.update(angles_q_.front());
+    const CorrectionMoments c = integrators_.update(angles_q_.front());
     angles_q_.pop();
-    boost::shared_ptr<CorrectionMoments> m(new CorrectionMoments);
+    boost::shared_ptr<msg::CorrectionMoments> m(new msg::CorrectionMoments);
     toMsg(c, m.get());
     moments_pub_.publish(m);
     if (isSample(k_))
@@ -54,4 +54,4 @@ std::string CorrectionIntegratorsNode::waitingFor() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -4,12 +4,12 @@
 
 #include "free_azimuth_ins/ros/joint_states.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "gyro_platform"),
-      plant_(setup_.gyro, setup_.q_PtoI0, setup_.h, initialMoments(setup_)),
+      plant_(makeGyroPlatform(setup_)),
       truth_q_(topics::kTruth, every_step_),
       moments_q_(topics::kMoments, every_step_) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
@@ -24,20 +24,20 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
   const int sample_subs =
       params_.integer("sample_subscribers", links(1, topics::kPlatformSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  state_pub_ = GatedPublisher<PlatformState>(
-      nh_.advertise<PlatformState>(topics::kPlatform, outQueue(queue)), state_subs);
-  sample_pub_ = GatedPublisher<PlatformState>(
-      nh_.advertise<PlatformState>(topics::kPlatformSample, outQueue(queue)), sample_subs);
-  progress_pub_ = GatedPublisher<LoopProgress>(
-      nh_.advertise<LoopProgress>(topics::kPlatformProgress, outQueue(100)),
+  state_pub_ = GatedPublisher<msg::PlatformState>(
+      nh_.advertise<msg::PlatformState>(topics::kPlatform, outQueue(queue)), state_subs);
+  sample_pub_ = GatedPublisher<msg::PlatformState>(
+      nh_.advertise<msg::PlatformState>(topics::kPlatformSample, outQueue(queue)), sample_subs);
+  progress_pub_ = GatedPublisher<msg::LoopProgress>(
+      nh_.advertise<msg::LoopProgress>(topics::kPlatformProgress, outQueue(100)),
       1);  // only vehicle_motion listens: recorders leave flow control out
   joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
       nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)),
       links(0, topics::kJointStates));
   truth_sub_ =
-      subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
-  moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
-                                                   [this] { process(); });
+      subscribeSteps<msg::VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
+  moments_sub_ = subscribeSteps<msg::CorrectionMoments>(topics::kMoments, &moments_q_, queue,
+                                                        [this] { process(); });
   gate(&state_pub_);
   gate(&sample_pub_);
   gate(&progress_pub_);
@@ -53,8 +53,8 @@ void GyroPlatformNode::process() {
     if (!output_done_) {
       if (!truth_q_.has(k_))
         return;
-      const PlatformStep p = plant_.output(truth_q_.front());
-      boost::shared_ptr<PlatformState> m(new PlatformState);
+      const PlatformState p = plant_.output(truth_q_.front());
+      boost::shared_ptr<msg::PlatformState> m(new msg::PlatformState);
       toMsg(p, m.get());
       m->header.frame_id = platform_frame_;
       state_pub_.publish(m);
@@ -65,7 +65,8 @@ void GyroPlatformNode::process() {
       output_done_ = true;
       progressed(k_);
       if (k_ % progress_every_ == 0 || k_ == last_step_) {
-        const boost::shared_ptr<LoopProgress> pr(new LoopProgress);  // by pointer: no copy
+        const boost::shared_ptr<msg::LoopProgress> pr(
+            new msg::LoopProgress);  // by pointer: no copy
         pr->header.stamp = m->header.stamp;
         pr->step = k_;
         pr->node = name_;
@@ -82,7 +83,7 @@ void GyroPlatformNode::process() {
   }
 }
 
-void GyroPlatformNode::publishJoints(const PlatformStep& p) {
+void GyroPlatformNode::publishJoints(const PlatformState& p) {
   const boost::shared_ptr<sensor_msgs::JointState> msg(new sensor_msgs::JointState);
   sensor_msgs::JointState& js = *msg;
   js.header.stamp = ros::Time(p.t);
@@ -103,4 +104,4 @@ std::string GyroPlatformNode::waitingFor() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

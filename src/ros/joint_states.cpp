@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 const std::vector<std::string>& platformJointNames() {
@@ -17,7 +17,7 @@ const std::vector<std::string>& pendulumJointNames() {
   return names;
 }
 
-void appendPlatformJoints(const std::string& prefix, const PlatformStep& p,
+void appendPlatformJoints(const std::string& prefix, const PlatformState& p,
                           sensor_msgs::JointState* js) {
   for (const auto& n : platformJointNames())
     js->name.push_back(prefix + n);
@@ -42,4 +42,4 @@ void appendPendulumJoints(const std::string& prefix, double theta, double psi,
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

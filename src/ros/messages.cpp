@@ -4,7 +4,7 @@
 
 #include <ros/time.h>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 namespace {
@@ -31,7 +31,7 @@ void put(const Matrix3d& C, A* a) {
       (*a)[r * 3 + c] = C(r, c);
 }
 template <int Dim>
-void put(const StepPoly<Dim>& p, StepPolynomial* m) {
+void put(const StepPoly<Dim>& p, msg::StepPolynomial* m) {
   m->h = p.h;
   m->dim = Dim;
   for (double& x : m->c)
@@ -72,7 +72,7 @@ struct Reader {
     return C;
   }
   template <int Dim>
-  StepPoly<Dim> poly(const StepPolynomial& m, const char* field) {
+  StepPoly<Dim> poly(const msg::StepPolynomial& m, const char* field) {
     StepPoly<Dim> p;
     if (ok && m.dim != Dim) {
       ok = false;
@@ -88,7 +88,7 @@ struct Reader {
 
 }  // namespace
 
-void toMsg(const TruthStep& in, VehicleTruth* m) {
+void toMsg(const VehicleTruth& in, msg::VehicleTruth* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -114,9 +114,9 @@ void toMsg(const TruthStep& in, VehicleTruth* m) {
   put(in.n_I, &m->n_I_step);
 }
 
-bool fromMsg(const VehicleTruth& m, TruthStep* out, std::string* bad) {
+bool fromMsg(const msg::VehicleTruth& m, VehicleTruth* out, std::string* bad) {
   Reader r{bad};
-  TruthStep& o = *out;
+  VehicleTruth& o = *out;
   o.step = static_cast<int64_t>(m.step);
   o.t = r.num(m.t, "t");
   o.h = r.num(m.h, "h");
@@ -141,7 +141,7 @@ bool fromMsg(const VehicleTruth& m, TruthStep* out, std::string* bad) {
   return r.ok;
 }
 
-void toMsg(const PlatformStep& in, PlatformState* m) {
+void toMsg(const PlatformState& in, msg::PlatformState* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -160,9 +160,9 @@ void toMsg(const PlatformStep& in, PlatformState* m) {
   m->motor_saturated = in.motor_saturated;
 }
 
-bool fromMsg(const PlatformState& m, PlatformStep* out, std::string* bad) {
+bool fromMsg(const msg::PlatformState& m, PlatformState* out, std::string* bad) {
   Reader r{bad};
-  PlatformStep& o = *out;
+  PlatformState& o = *out;
   o.step = static_cast<int64_t>(m.step);
   o.t = r.num(m.t, "t");
   o.h = r.num(m.h, "h");
@@ -181,7 +181,7 @@ bool fromMsg(const PlatformState& m, PlatformStep* out, std::string* bad) {
   return r.ok;
 }
 
-void toMsg(const PendulumStep& in, free_azimuth_ins::PendulumAngles* m) {
+void toMsg(const PendulumAngles& in, msg::PendulumAngles* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -191,7 +191,7 @@ void toMsg(const PendulumStep& in, free_azimuth_ins::PendulumAngles* m) {
   put(in.angles, &m->angles);
 }
 
-bool fromMsg(const free_azimuth_ins::PendulumAngles& m, PendulumStep* out, std::string* bad) {
+bool fromMsg(const msg::PendulumAngles& m, PendulumAngles* out, std::string* bad) {
   Reader r{bad};
   out->step = static_cast<int64_t>(m.step);
   out->t = r.num(m.t, "t");
@@ -202,7 +202,7 @@ bool fromMsg(const free_azimuth_ins::PendulumAngles& m, PendulumStep* out, std::
   return r.ok;
 }
 
-void toMsg(const CorrectionStep& in, free_azimuth_ins::CorrectionMoments* m) {
+void toMsg(const CorrectionMoments& in, msg::CorrectionMoments* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -215,7 +215,7 @@ void toMsg(const CorrectionStep& in, free_azimuth_ins::CorrectionMoments* m) {
   m->N56 = in.N56;
 }
 
-bool fromMsg(const free_azimuth_ins::CorrectionMoments& m, CorrectionStep* out, std::string* bad) {
+bool fromMsg(const msg::CorrectionMoments& m, CorrectionMoments* out, std::string* bad) {
   Reader r{bad};
   out->step = static_cast<int64_t>(m.step);
   out->t = r.num(m.t, "t");
@@ -229,7 +229,7 @@ bool fromMsg(const free_azimuth_ins::CorrectionMoments& m, CorrectionStep* out, 
   return r.ok;
 }
 
-void toMsg(const free_azimuth_ins::NavSolution& in, NavigationSolution* m) {
+void toMsg(const NavigationSolution& in, msg::NavigationSolution* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -261,7 +261,7 @@ NavStatus navStatusFromName(const std::string& s, bool* ok) {
   return NavStatus::kInvalid;
 }
 
-bool fromMsg(const NavigationSolution& m, free_azimuth_ins::NavSolution* out, std::string* bad) {
+bool fromMsg(const msg::NavigationSolution& m, NavigationSolution* out, std::string* bad) {
   Reader r{bad};
   out->step = static_cast<int64_t>(m.step);
   out->t = r.num(m.t, "t");
@@ -284,7 +284,7 @@ bool fromMsg(const NavigationSolution& m, free_azimuth_ins::NavSolution* out, st
   return r.ok;
 }
 
-void toMsg(const CourseStep& in, PlatformCourse* m) {
+void toMsg(const PlatformCourse& in, msg::PlatformCourse* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -292,7 +292,7 @@ void toMsg(const CourseStep& in, PlatformCourse* m) {
   put(in.azimuth, &m->azimuth);
 }
 
-bool fromMsg(const PlatformCourse& m, CourseStep* out, std::string* bad) {
+bool fromMsg(const msg::PlatformCourse& m, PlatformCourse* out, std::string* bad) {
   Reader r{bad};
   out->step = static_cast<int64_t>(m.step);
   out->t = r.num(m.t, "t");
@@ -301,7 +301,7 @@ bool fromMsg(const PlatformCourse& m, CourseStep* out, std::string* bad) {
   return r.ok;
 }
 
-void toMsg(const NavErrors& in, NavigationErrors* m) {
+void toMsg(const NavigationErrors& in, msg::NavigationErrors* m) {
   m->header.stamp = stamp(in.t);
   m->step = in.step;
   m->t = in.t;
@@ -316,4 +316,4 @@ void toMsg(const NavErrors& in, NavigationErrors* m) {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
@@ -14,7 +14,7 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
       nav_q_(topics::kNavSample, samples_),
       course_truth_q_(topics::kTruth, every_step_),
       course_platform_q_(topics::kPlatform, every_step_),
-      course_prev_(setup_.navigation.az0) {
+      monitor_(makeNavErrorMonitor(setup_)) {
   output_dir_ = params_.text("output_dir", "");
   // Between output samples the monitor legitimately waits output_interval of simulated time.
   input_gap_ = realtime_factor_ > 0 ? scenario_.output_interval / realtime_factor_ : 0.0;
@@ -25,26 +25,30 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   linger_ = params_.number("linger", 0.0, 0.0, 60.0);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
   // vehicle_motion paces on these.
-  errors_pub_ = GatedPublisher<NavigationErrors>(
-      nh_.advertise<NavigationErrors>(topics::kErrors, outQueue(100)), links(1, topics::kErrors));
+  errors_pub_ = GatedPublisher<msg::NavigationErrors>(
+      nh_.advertise<msg::NavigationErrors>(topics::kErrors, outQueue(100)),
+      links(1, topics::kErrors));
   gate(&errors_pub_);
   auto then = [this] { processSamples(); };
-  subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruthSample, &truth_q_, queue, then));
+  subs_.push_back(subscribeSteps<msg::VehicleTruth>(topics::kTruthSample, &truth_q_, queue, then));
   subs_.push_back(
-      subscribeSteps<PlatformState>(topics::kPlatformSample, &platform_q_, queue, then));
+      subscribeSteps<msg::PlatformState>(topics::kPlatformSample, &platform_q_, queue, then));
   subs_.push_back(
-      subscribeSteps<PendulumAngles>(topics::kPendulumsSample, &pendulum_q_, queue, then));
+      subscribeSteps<msg::PendulumAngles>(topics::kPendulumsSample, &pendulum_q_, queue, then));
   subs_.push_back(
-      subscribeSteps<CorrectionMoments>(topics::kMomentsSample, &moments_q_, queue, then));
-  subs_.push_back(subscribeSteps<NavigationSolution>(topics::kNavSample, &nav_q_, queue, then));
+      subscribeSteps<msg::CorrectionMoments>(topics::kMomentsSample, &moments_q_, queue, then));
+  subs_.push_back(
+      subscribeSteps<msg::NavigationSolution>(topics::kNavSample, &nav_q_, queue, then));
   if (scenario_.nav_form == NavForm::kKnownCourse) {
-    course_pub_ = GatedPublisher<PlatformCourse>(
-        nh_.advertise<PlatformCourse>(topics::kCourse, outQueue(queue)), links(1, topics::kCourse));
+    course_pub_ = GatedPublisher<msg::PlatformCourse>(
+        nh_.advertise<msg::PlatformCourse>(topics::kCourse, outQueue(queue)),
+        links(1, topics::kCourse));
     gate(&course_pub_);
     auto course = [this] { processCourse(); };
-    subs_.push_back(subscribeSteps<VehicleTruth>(topics::kTruth, &course_truth_q_, queue, course));
     subs_.push_back(
-        subscribeSteps<PlatformState>(topics::kPlatform, &course_platform_q_, queue, course));
+        subscribeSteps<msg::VehicleTruth>(topics::kTruth, &course_truth_q_, queue, course));
+    subs_.push_back(
+        subscribeSteps<msg::PlatformState>(topics::kPlatform, &course_platform_q_, queue, course));
   }
   if (!output_dir_.empty()) {
     std::filesystem::create_directories(output_dir_);
@@ -52,8 +56,8 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
     csv_.reset(new ResultsCsv(output_dir_ + "/results.csv"));
   }
   if (recorder_ > 0)
-    consumer_sub_ = nh_.subscribe<LoopProgress>(
-        topics::kConsumerProgress, 100, [this](const LoopProgress::ConstPtr& m) {
+    consumer_sub_ = nh_.subscribe<msg::LoopProgress>(
+        topics::kConsumerProgress, 100, [this](const msg::LoopProgress::ConstPtr& m) {
           const std::lock_guard<std::recursive_mutex> lock(mutex_);
           int64_t& d = consumer_done_[m->node];
           d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
@@ -88,11 +92,11 @@ void NavErrorMonitorNode::processSamples() {
     pendulum_q_.pop();
     moments_q_.pop();
     nav_q_.pop();
-    s.errors = computeErrors(s.truth, s.platform, s.nav, setup_.earth);
+    s.errors = monitor_.errors(s.truth, s.platform, s.nav);
     stats_.add(s.errors, s.nav, s.platform);
     if (csv_)
       csv_->write(makeRow(s));
-    const boost::shared_ptr<NavigationErrors> e(new NavigationErrors);
+    const boost::shared_ptr<msg::NavigationErrors> e(new msg::NavigationErrors);
     toMsg(s.errors, e.get());
     errors_pub_.publish(e);
     progressed(next_sample_);
@@ -119,12 +123,10 @@ void NavErrorMonitorNode::processCourse() {
     return;  // the running loop takes what has arrived
   while (next_course_ >= 0 && course_truth_q_.has(next_course_) &&
          course_platform_q_.has(next_course_)) {
-    const CourseStep c =
-        trueCourse(course_truth_q_.front(), course_platform_q_.front(), setup_.earth, course_prev_);
+    const PlatformCourse c = monitor_.course(course_truth_q_.front(), course_platform_q_.front());
     course_truth_q_.pop();
     course_platform_q_.pop();
-    course_prev_ = c.azimuth.value(1.0).x();
-    boost::shared_ptr<PlatformCourse> m(new PlatformCourse);
+    boost::shared_ptr<msg::PlatformCourse> m(new msg::PlatformCourse);
     toMsg(c, m.get());
     course_pub_.publish(m);
     next_course_ = every_step_.after(next_course_);
@@ -225,4 +227,4 @@ std::string NavErrorMonitorNode::waitingFor() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -1,12 +1,12 @@
 #include "free_azimuth_ins/ros/navigation_computer_node.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
                                                const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "navigation_computer"),
-      nav_(setup_.navigation, setup_.h),
+      nav_(makeNavigationComputer(setup_)),
       known_course_(setup_.navigation.form == NavForm::kKnownCourse),
       moments_q_(topics::kMoments, every_step_),
       course_q_(topics::kCourse, every_step_) {
@@ -16,18 +16,18 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
   const int sample_subs =
       params_.integer("sample_subscribers", links(1, topics::kNavSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  solution_pub_ = GatedPublisher<NavigationSolution>(
-      nh_.advertise<NavigationSolution>(topics::kNav, outQueue(queue)), solution_subs);
-  sample_pub_ = GatedPublisher<NavigationSolution>(
-      nh_.advertise<NavigationSolution>(topics::kNavSample, outQueue(queue)), sample_subs);
+  solution_pub_ = GatedPublisher<msg::NavigationSolution>(
+      nh_.advertise<msg::NavigationSolution>(topics::kNav, outQueue(queue)), solution_subs);
+  sample_pub_ = GatedPublisher<msg::NavigationSolution>(
+      nh_.advertise<msg::NavigationSolution>(topics::kNavSample, outQueue(queue)), sample_subs);
   fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
       nh_.advertise<sensor_msgs::NavSatFix>(topics::kNavFix, outQueue(100)),
       links(0, topics::kNavFix));
-  moments_sub_ = subscribeSteps<CorrectionMoments>(topics::kMoments, &moments_q_, queue,
-                                                   [this] { process(); });
+  moments_sub_ = subscribeSteps<msg::CorrectionMoments>(topics::kMoments, &moments_q_, queue,
+                                                        [this] { process(); });
   if (known_course_)
-    course_sub_ =
-        subscribeSteps<PlatformCourse>(topics::kCourse, &course_q_, queue, [this] { process(); });
+    course_sub_ = subscribeSteps<msg::PlatformCourse>(topics::kCourse, &course_q_, queue,
+                                                      [this] { process(); });
   gate(&solution_pub_);
   gate(&sample_pub_);
   gate(&fix_pub_);
@@ -35,8 +35,8 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
   publish(nav_.initial());  // t_0: the initial conditions as the computer believes them
 }
 
-void NavigationComputerNode::publish(const free_azimuth_ins::NavSolution& s) {
-  boost::shared_ptr<NavigationSolution> m(new NavigationSolution);
+void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
+  boost::shared_ptr<msg::NavigationSolution> m(new msg::NavigationSolution);
   toMsg(s, m.get());
   m->header.frame_id = earth_frame_;
   solution_pub_.publish(m);
@@ -66,7 +66,7 @@ void NavigationComputerNode::process() {
   for (int64_t k = published_; k < last_step_ && moments_q_.has(k); k = published_) {
     if (known_course_ && !course_q_.has(k))
       return;
-    const free_azimuth_ins::NavSolution s =
+    const fai::NavigationSolution s =
         nav_.update(moments_q_.front(), known_course_ ? &course_q_.front() : nullptr);
     moments_q_.pop();
     if (known_course_)
@@ -88,4 +88,4 @@ std::string NavigationComputerNode::waitingFor() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

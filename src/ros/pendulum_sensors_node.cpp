@@ -2,12 +2,12 @@
 
 #include "free_azimuth_ins/ros/joint_states.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "pendulum_sensors"),
-      pendulums_(setup_.pendulum, setup_.h),
+      pendulums_(makePendulumSensors(setup_)),
       truth_q_(topics::kTruth, every_step_),
       platform_q_(topics::kPlatform, every_step_) {
   const double joint_interval =
@@ -20,17 +20,17 @@ PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::N
   const int sample_subs =
       params_.integer("sample_subscribers", links(1, topics::kPendulumsSample), 0, 100);
   const int queue = params_.integer("queue_size", 100000, 10, 10000000);
-  angles_pub_ = GatedPublisher<PendulumAngles>(
-      nh_.advertise<PendulumAngles>(topics::kPendulums, outQueue(queue)), angle_subs);
-  sample_pub_ = GatedPublisher<PendulumAngles>(
-      nh_.advertise<PendulumAngles>(topics::kPendulumsSample, outQueue(queue)), sample_subs);
+  angles_pub_ = GatedPublisher<msg::PendulumAngles>(
+      nh_.advertise<msg::PendulumAngles>(topics::kPendulums, outQueue(queue)), angle_subs);
+  sample_pub_ = GatedPublisher<msg::PendulumAngles>(
+      nh_.advertise<msg::PendulumAngles>(topics::kPendulumsSample, outQueue(queue)), sample_subs);
   joints_pub_ = GatedPublisher<sensor_msgs::JointState>(
       nh_.advertise<sensor_msgs::JointState>(topics::kJointStates, outQueue(100)),
       links(0, topics::kJointStates));
   truth_sub_ =
-      subscribeSteps<VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
-  platform_sub_ =
-      subscribeSteps<PlatformState>(topics::kPlatform, &platform_q_, queue, [this] { process(); });
+      subscribeSteps<msg::VehicleTruth>(topics::kTruth, &truth_q_, queue, [this] { process(); });
+  platform_sub_ = subscribeSteps<msg::PlatformState>(topics::kPlatform, &platform_q_, queue,
+                                                     [this] { process(); });
   gate(&angles_pub_);
   gate(&sample_pub_);
   gate(&joints_pub_);
@@ -42,10 +42,10 @@ void PendulumSensorsNode::process() {
   if (!busy.entered())
     return;  // the running loop takes what has arrived
   while (k_ <= last_step_ && truth_q_.has(k_) && platform_q_.has(k_)) {
-    const PendulumStep p = pendulums_.update(platform_q_.front(), truth_q_.front());
+    const PendulumAngles p = pendulums_.update(platform_q_.front(), truth_q_.front());
     truth_q_.pop();
     platform_q_.pop();
-    boost::shared_ptr<PendulumAngles> m(new PendulumAngles);
+    boost::shared_ptr<msg::PendulumAngles> m(new msg::PendulumAngles);
     toMsg(p, m.get());
     m->header.frame_id = platform_frame_;
     angles_pub_.publish(m);
@@ -75,4 +75,4 @@ std::string PendulumSensorsNode::waitingFor() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

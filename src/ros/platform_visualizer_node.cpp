@@ -8,12 +8,12 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "free_azimuth_ins/earth.h"
+#include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/math/earth.h"
 #include "free_azimuth_ins/ros/joint_states.h"
 #include "free_azimuth_ins/ros/suite_node.h"  // topic and parameter names
-#include "free_azimuth_ins/scenario_yaml.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 namespace {
@@ -307,7 +307,7 @@ PlatformVisualizerNode::Sample* PlatformVisualizerNode::slot(int64_t step, unsig
   return s;
 }
 
-void PlatformVisualizerNode::onTruth(const VehicleTruth::ConstPtr& m) {
+void PlatformVisualizerNode::onTruth(const msg::VehicleTruth::ConstPtr& m) {
   const Vector3d n_E = vec(m->n_E), n_I = vec(m->n_I);
   const Matrix3d C_BtoE = mat(m->C_BtoE);
   if (!finite(n_E) || !finite(n_I) || !C_BtoE.allFinite() || !std::isfinite(m->t))
@@ -330,11 +330,11 @@ void PlatformVisualizerNode::onTruth(const VehicleTruth::ConstPtr& m) {
     completed(step, s);
 }
 
-void PlatformVisualizerNode::onPlatform(const PlatformState::ConstPtr& m) {
+void PlatformVisualizerNode::onPlatform(const msg::PlatformState::ConstPtr& m) {
   Sample* s = slot(static_cast<int64_t>(m->step), kPlatform);
   if (!s)
     return;  // off the grid: not converted at all
-  PlatformStep p;
+  PlatformState p;
   std::string bad;
   if (!fromMsg(*m, &p, &bad))
     return;  // the suite reports it; nothing to draw
@@ -345,7 +345,7 @@ void PlatformVisualizerNode::onPlatform(const PlatformState::ConstPtr& m) {
     completed(static_cast<int64_t>(m->step), s);
 }
 
-void PlatformVisualizerNode::onPendulums(const PendulumAngles::ConstPtr& m) {
+void PlatformVisualizerNode::onPendulums(const msg::PendulumAngles::ConstPtr& m) {
   if (!std::isfinite(m->theta) || !std::isfinite(m->psi))
     return;
   Sample* s = slot(static_cast<int64_t>(m->step), kPendulums);
@@ -358,7 +358,7 @@ void PlatformVisualizerNode::onPendulums(const PendulumAngles::ConstPtr& m) {
     completed(static_cast<int64_t>(m->step), s);
 }
 
-void PlatformVisualizerNode::onNav(const NavigationSolution::ConstPtr& m) {
+void PlatformVisualizerNode::onNav(const msg::NavigationSolution::ConstPtr& m) {
   const Matrix3d C = mat(m->C_PtoE);
   const bool usable = std::isfinite(m->lat) && std::isfinite(m->lon) && C.allFinite();
   Sample* s = slot(static_cast<int64_t>(m->step), kNav);
@@ -726,4 +726,4 @@ void PlatformVisualizerNode::publishGlobe(const Sample* s, const std::string& te
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

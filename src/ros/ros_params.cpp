@@ -4,7 +4,7 @@
 
 #include <ros/param.h>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 namespace {
@@ -105,4 +105,4 @@ void RosParams::finish() const {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

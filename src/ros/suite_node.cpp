@@ -2,9 +2,9 @@
 
 #include <ros/callback_queue.h>
 
-#include "free_azimuth_ins/scenario_yaml.h"
+#include "free_azimuth_ins/config/scenario_yaml.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 namespace {
@@ -120,8 +120,8 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
 void SuiteNode::finishSetup() {
   params_.finish();
   if (exit_when_done_ && recorder_ > 0)
-    consumer_acks_ = nh_.subscribe<LoopProgress>(
-        topics::kConsumerProgress, 100, [this](const LoopProgress::ConstPtr& m) {
+    consumer_acks_ = nh_.subscribe<msg::LoopProgress>(
+        topics::kConsumerProgress, 100, [this](const msg::LoopProgress::ConstPtr& m) {
           const std::lock_guard<std::recursive_mutex> lock(mutex_);
           int64_t& d = acked_[m->node];
           d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
@@ -253,4 +253,4 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(setup_.route, setup_.earth, setup_.h) {
+    : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(makeVehicleMotion(setup_)) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
   window_ = params_.integer("window", 200, 1, 100000);
   recorder_window_ = params_.integer("recorder_window", 2000, 1, 1000000);
@@ -26,34 +26,34 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
   earth_frame_ = params_.text("earth_frame", "earth");
   fix_frame_ = params_.text("fix_frame", "base_link");
   const int queue = static_cast<int>(window_ + 16);
-  truth_pub_ = GatedPublisher<VehicleTruth>(
-      nh_.advertise<VehicleTruth>(topics::kTruth, outQueue(queue)), truth_subs);
-  sample_pub_ = GatedPublisher<VehicleTruth>(
-      nh_.advertise<VehicleTruth>(topics::kTruthSample, outQueue(queue)), sample_subs);
+  truth_pub_ = GatedPublisher<msg::VehicleTruth>(
+      nh_.advertise<msg::VehicleTruth>(topics::kTruth, outQueue(queue)), truth_subs);
+  sample_pub_ = GatedPublisher<msg::VehicleTruth>(
+      nh_.advertise<msg::VehicleTruth>(topics::kTruthSample, outQueue(queue)), sample_subs);
   fix_pub_ = GatedPublisher<sensor_msgs::NavSatFix>(
       nh_.advertise<sensor_msgs::NavSatFix>(topics::kTruthFix, outQueue(100)),
       links(0, topics::kTruthFix));
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", outQueue(10));
   // The monitor acknowledges output samples: let the vehicle run two samples ahead of it.
   monitor_window_ = 2 * samples_.stride + window_;
-  progress_sub_ = nh_.subscribe<LoopProgress>(
+  progress_sub_ = nh_.subscribe<msg::LoopProgress>(
       topics::kPlatformProgress, 100,
-      [this](const LoopProgress::ConstPtr& m) {
+      [this](const msg::LoopProgress::ConstPtr& m) {
         plant_done_ = std::max<int64_t>(plant_done_, static_cast<int64_t>(m->step));
         pump();
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  errors_sub_ = nh_.subscribe<NavigationErrors>(
+  errors_sub_ = nh_.subscribe<msg::NavigationErrors>(
       topics::kErrors, 100,
-      [this](const NavigationErrors::ConstPtr& m) {
+      [this](const msg::NavigationErrors::ConstPtr& m) {
         monitor_done_ = std::max<int64_t>(monitor_done_, static_cast<int64_t>(m->step));
         pump();
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   if (recorder_ > 0)
-    consumer_sub_ = nh_.subscribe<LoopProgress>(
+    consumer_sub_ = nh_.subscribe<msg::LoopProgress>(
         topics::kConsumerProgress, 100,
-        [this](const LoopProgress::ConstPtr& m) {
+        [this](const msg::LoopProgress::ConstPtr& m) {
           int64_t& d = consumer_done_[m->node];
           d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
           pump();
@@ -99,7 +99,7 @@ void VehicleMotionNode::pump() {
 }
 
 void VehicleMotionNode::publishStep(int64_t k) {
-  const TruthStep ts = vehicle_.output(k);
+  const VehicleTruth ts = vehicle_.output(k);
   if (ts.t >= next_clock_ || k == 0 || k == last_step_) {
     // Published by pointer: roscpp serialises (and wakes its I/O thread for) by-value messages.
     const boost::shared_ptr<rosgraph_msgs::Clock> c(new rosgraph_msgs::Clock);
@@ -107,7 +107,7 @@ void VehicleMotionNode::publishStep(int64_t k) {
     clock_pub_.publish(c);
     next_clock_ = ts.t + clock_period_;
   }
-  boost::shared_ptr<VehicleTruth> m(new VehicleTruth);
+  boost::shared_ptr<msg::VehicleTruth> m(new msg::VehicleTruth);
   toMsg(ts, m.get());
   m->header.frame_id = earth_frame_;
   truth_pub_.publish(m);
@@ -166,4 +166,4 @@ void VehicleMotionNode::addDiagnostics(diagnostic_msgs::DiagnosticStatus* st) co
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -7,10 +7,10 @@
 #include <cstring>
 #include <string>
 
-#include "free_azimuth_ins/batch_run.h"
-#include "free_azimuth_ins/closed_loop.h"
-#include "free_azimuth_ins/config_error.h"
-#include "free_azimuth_ins/scenario_yaml.h"
+#include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/loop/batch_run.h"
+#include "free_azimuth_ins/loop/closed_loop.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -56,21 +56,21 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    const free_azimuth_ins::Scenario sc = free_azimuth_ins::loadScenarioFile(scenario_path);
+    const fai::Scenario sc = fai::loadScenarioFile(scenario_path);
     for (const std::string& note : sc.notes)  // e.g. a track file's layout and repairs
       std::printf("%s: note: %s\n", scenario_path.c_str(), note.c_str());
     if (check) {
-      free_azimuth_ins::ClosedLoop loop(sc);  // builds every block: validates everything
+      fai::ClosedLoop loop(sc);  // builds every block: validates everything
       std::printf("%s: valid (%lld steps)\n", scenario_path.c_str(),
                   static_cast<long long>(sc.steps()));
       return 0;
     }
-    free_azimuth_ins::BatchOptions opt;
+    fai::BatchOptions opt;
     opt.output_dir = out_dir;
     opt.progress_interval = quiet ? 0.0 : 5.0;
     opt.stop = &g_stop;
-    free_azimuth_ins::SummaryInfo info;
-    const free_azimuth_ins::RunStats st = free_azimuth_ins::runBatch(sc, opt, &info);
+    fai::SummaryInfo info;
+    const fai::RunStats st = fai::runBatch(sc, opt, &info);
     std::printf(
         "%s: %lld steps, %.0f s simulated in %.2f s (%.0fx real time)%s\n"
         "  max position error %.4g m, final %.4g m, max tilt %.4g rad\n"
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         info.interrupted ? " (interrupted)" : "", st.max_pos_error, st.final_pos_error, st.max_tilt,
         out_dir.c_str(), out_dir.c_str());
     return info.interrupted ? 130 : 0;
-  } catch (const free_azimuth_ins::ConfigError& e) {
+  } catch (const fai::ConfigError& e) {
     std::fprintf(stderr, "simulate: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

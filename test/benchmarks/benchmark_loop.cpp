@@ -12,9 +12,9 @@
 #include <cstring>
 #include <vector>
 
-#include "free_azimuth_ins/closed_loop.h"
+#include "free_azimuth_ins/loop/closed_loop.h"
 
-using namespace free_azimuth_ins;
+using namespace fai;
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
@@ -108,17 +108,17 @@ int main(int argc, char** argv) {
   table("A. ideal ship with turns, 24 h, step-polynomial exchange (the default)", ship(24, true),
         rates, false);
   Scenario zoh = ship(3, false);
-  zoh.exchange_order = 0;
+  zoh.exchange_order = ExchangeOrder::kZeroOrderHold;
   zoh.exchange_moments_only = true;
   table(
       "B1. straight ship, 3 h, zero-order hold of the moments (model.md: ~0.5 m at 10 Hz, "
       "~5 m at 1 Hz)",
       zoh, {1, 10, 100}, true);
   Scenario foh = ship(3, false);
-  foh.exchange_order = 1;
+  foh.exchange_order = ExchangeOrder::kFirstOrderHold;
   table("B2. straight ship, 3 h, first-order hold of every signal", foh, {1, 10, 100}, true);
   Scenario zall = ship(3, false);
-  zall.exchange_order = 0;
+  zall.exchange_order = ExchangeOrder::kZeroOrderHold;
   table("B3. straight ship, 3 h, zero-order hold of every signal", zall, {1, 10, 100}, true);
   const Result c = run(ship(1, true), 100);
   std::printf(

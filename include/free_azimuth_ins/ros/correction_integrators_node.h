@@ -2,10 +2,10 @@
 // constant-moment devices 13, 14 (N3, N4 from the initial conditions); N56 = 0.
 #pragma once
 
-#include "free_azimuth_ins/correction_integrators.h"
 #include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/scheme/correction_integrators.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class CorrectionIntegratorsNode : public SuiteNode {
@@ -19,11 +19,11 @@ class CorrectionIntegratorsNode : public SuiteNode {
  private:
   void process();
   CorrectionIntegrators integrators_;
-  StepQueue<PendulumStep> angles_q_;
+  StepQueue<PendulumAngles> angles_q_;
   ros::Subscriber angles_sub_;
-  GatedPublisher<CorrectionMoments> moments_pub_, sample_pub_;
+  GatedPublisher<msg::CorrectionMoments> moments_pub_, sample_pub_;
   int64_t k_ = 0;
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -6,10 +6,10 @@
 
 #include <sensor_msgs/JointState.h>
 
-#include "free_azimuth_ins/gyro_platform.h"
 #include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/scheme/gyro_platform.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class GyroPlatformNode : public SuiteNode {
@@ -22,14 +22,14 @@ class GyroPlatformNode : public SuiteNode {
 
  private:
   void process();
-  void publishJoints(const PlatformStep& p);
+  void publishJoints(const PlatformState& p);
 
   GyroPlatform plant_;
-  StepQueue<TruthStep> truth_q_;
-  StepQueue<CorrectionStep> moments_q_;
+  StepQueue<VehicleTruth> truth_q_;
+  StepQueue<CorrectionMoments> moments_q_;
   ros::Subscriber truth_sub_, moments_sub_;
-  GatedPublisher<PlatformState> state_pub_, sample_pub_;
-  GatedPublisher<LoopProgress> progress_pub_;
+  GatedPublisher<msg::PlatformState> state_pub_, sample_pub_;
+  GatedPublisher<msg::LoopProgress> progress_pub_;
   GatedPublisher<sensor_msgs::JointState> joints_pub_;
   int64_t k_ = 0;
   bool output_done_ = false;
@@ -39,4 +39,4 @@ class GyroPlatformNode : public SuiteNode {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -9,9 +9,9 @@
 
 #include <sensor_msgs/JointState.h>
 
-#include "free_azimuth_ins/signals.h"
+#include "free_azimuth_ins/scheme/signals.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 const std::vector<std::string>& platformJointNames();  // the gimbals, housings 1, 3, 5
@@ -19,11 +19,11 @@ const std::vector<std::string>& pendulumJointNames();  // pendulums 7, 8
 
 // Appends the gimbal angles q1..q3 and the housings' turns (each pair's precession angle
 // minus pi/2: the housing's deviation from its neutral position), with their rates.
-void appendPlatformJoints(const std::string& prefix, const PlatformStep& p,
+void appendPlatformJoints(const std::string& prefix, const PlatformState& p,
                           sensor_msgs::JointState* js);
 // Appends the pendulums' swing angles theta (7) and psi (8).
 void appendPendulumJoints(const std::string& prefix, double theta, double psi,
                           sensor_msgs::JointState* js);
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -16,7 +16,7 @@
 #include <ros/callback_queue_interface.h>
 #include <ros/publisher.h>
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 // Steps a topic carries: every step 0..last, or every `stride`-th plus the last.
@@ -165,4 +165,4 @@ class Busy {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -14,29 +14,33 @@
 #include <free_azimuth_ins/PlatformState.h>
 #include <free_azimuth_ins/VehicleTruth.h>
 
-#include "free_azimuth_ins/signals.h"
+#include "free_azimuth_ins/scheme/signals.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
-void toMsg(const TruthStep& in, VehicleTruth* out);
-void toMsg(const PlatformStep& in, PlatformState* out);
-void toMsg(const PendulumStep& in, free_azimuth_ins::PendulumAngles* out);
-void toMsg(const CorrectionStep& in, free_azimuth_ins::CorrectionMoments* out);
-void toMsg(const free_azimuth_ins::NavSolution& in, NavigationSolution* out);
-void toMsg(const CourseStep& in, PlatformCourse* out);
-void toMsg(const NavErrors& in, NavigationErrors* out);
+// The package's ROS messages (generated into the package's namespace): msg::PlatformState is
+// the message that carries the library's PlatformState, and so on for every block's output.
+namespace msg = ::free_azimuth_ins;
+
+void toMsg(const VehicleTruth& in, msg::VehicleTruth* out);
+void toMsg(const PlatformState& in, msg::PlatformState* out);
+void toMsg(const PendulumAngles& in, msg::PendulumAngles* out);
+void toMsg(const CorrectionMoments& in, msg::CorrectionMoments* out);
+void toMsg(const NavigationSolution& in, msg::NavigationSolution* out);
+void toMsg(const PlatformCourse& in, msg::PlatformCourse* out);
+void toMsg(const NavigationErrors& in, msg::NavigationErrors* out);
 
 // false (and *bad names the field) when a number is not finite or a field is malformed.
-bool fromMsg(const VehicleTruth& in, TruthStep* out, std::string* bad);
-bool fromMsg(const PlatformState& in, PlatformStep* out, std::string* bad);
-bool fromMsg(const free_azimuth_ins::PendulumAngles& in, PendulumStep* out, std::string* bad);
-bool fromMsg(const free_azimuth_ins::CorrectionMoments& in, CorrectionStep* out, std::string* bad);
-bool fromMsg(const NavigationSolution& in, free_azimuth_ins::NavSolution* out, std::string* bad);
-bool fromMsg(const PlatformCourse& in, CourseStep* out, std::string* bad);
+bool fromMsg(const msg::VehicleTruth& in, VehicleTruth* out, std::string* bad);
+bool fromMsg(const msg::PlatformState& in, PlatformState* out, std::string* bad);
+bool fromMsg(const msg::PendulumAngles& in, PendulumAngles* out, std::string* bad);
+bool fromMsg(const msg::CorrectionMoments& in, CorrectionMoments* out, std::string* bad);
+bool fromMsg(const msg::NavigationSolution& in, NavigationSolution* out, std::string* bad);
+bool fromMsg(const msg::PlatformCourse& in, PlatformCourse* out, std::string* bad);
 
 NavForm navFormFromName(const std::string& s, bool* ok);
 NavStatus navStatusFromName(const std::string& s, bool* ok);
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -8,11 +8,11 @@
 #include <map>
 #include <memory>
 
-#include "free_azimuth_ins/error_monitor.h"
-#include "free_azimuth_ins/results.h"
+#include "free_azimuth_ins/config/results.h"
 #include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/scheme/nav_error_monitor.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class NavErrorMonitorNode : public SuiteNode {
@@ -30,13 +30,13 @@ class NavErrorMonitorNode : public SuiteNode {
   void finish(bool interrupted, const std::string& note);
   void onWatch(const ros::WallTimerEvent&);
 
-  StepQueue<TruthStep> truth_q_;
-  StepQueue<PlatformStep> platform_q_;
-  StepQueue<PendulumStep> pendulum_q_;
-  StepQueue<CorrectionStep> moments_q_;
-  StepQueue<free_azimuth_ins::NavSolution> nav_q_;
-  StepQueue<TruthStep> course_truth_q_;
-  StepQueue<PlatformStep> course_platform_q_;
+  StepQueue<VehicleTruth> truth_q_;
+  StepQueue<PlatformState> platform_q_;
+  StepQueue<PendulumAngles> pendulum_q_;
+  StepQueue<CorrectionMoments> moments_q_;
+  StepQueue<fai::NavigationSolution> nav_q_;
+  StepQueue<VehicleTruth> course_truth_q_;
+  StepQueue<PlatformState> course_platform_q_;
   std::vector<ros::Subscriber> subs_;
   ros::Subscriber consumer_sub_;
   std::map<std::string, int64_t> consumer_done_;
@@ -45,18 +45,19 @@ class NavErrorMonitorNode : public SuiteNode {
   ros::WallTime finished_wall_;
   double linger_ = 0.0;  // s of wall time up after the last step
   void maybeShutdown();
-  GatedPublisher<NavigationErrors> errors_pub_;
-  GatedPublisher<PlatformCourse> course_pub_;
+  GatedPublisher<msg::NavigationErrors> errors_pub_;
+  GatedPublisher<msg::PlatformCourse> course_pub_;
   ros::WallTimer watch_timer_;
   std::unique_ptr<ResultsCsv> csv_;
   std::string output_dir_;
   RunStats stats_;
   int64_t next_sample_ = 0, next_course_ = 0;
-  double course_prev_ = 0.0, progress_interval_ = 5.0;
+  NavErrorMonitor monitor_;
+  double progress_interval_ = 5.0;
   bool finished_ = false, exit_on_stall_ = true;
   ros::WallTime start_wall_, last_print_, stall_since_;
   std::string stall_what_;
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -6,10 +6,10 @@
 
 #include <sensor_msgs/NavSatFix.h>
 
-#include "free_azimuth_ins/navigation_computer.h"
 #include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/scheme/navigation_computer.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class NavigationComputerNode : public SuiteNode {
@@ -22,17 +22,17 @@ class NavigationComputerNode : public SuiteNode {
 
  private:
   void process();
-  void publish(const free_azimuth_ins::NavSolution& s);
+  void publish(const fai::NavigationSolution& s);
   NavigationComputer nav_;
   bool known_course_;
-  StepQueue<CorrectionStep> moments_q_;
-  StepQueue<CourseStep> course_q_;
+  StepQueue<CorrectionMoments> moments_q_;
+  StepQueue<PlatformCourse> course_q_;
   ros::Subscriber moments_sub_, course_sub_;
-  GatedPublisher<NavigationSolution> solution_pub_, sample_pub_;
+  GatedPublisher<msg::NavigationSolution> solution_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   int64_t published_ = -1;
   std::string earth_frame_, fix_frame_;
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

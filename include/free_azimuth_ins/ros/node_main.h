@@ -4,9 +4,9 @@
 
 #include <ros/ros.h>
 
-#include "free_azimuth_ins/config_error.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 template <class Node>
@@ -27,4 +27,4 @@ int runNode(int argc, char** argv, const char* name) {
 }
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -4,10 +4,10 @@
 
 #include <sensor_msgs/JointState.h>
 
-#include "free_azimuth_ins/pendulums.h"
 #include "free_azimuth_ins/ros/suite_node.h"
+#include "free_azimuth_ins/scheme/pendulum_sensors.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class PendulumSensorsNode : public SuiteNode {
@@ -20,15 +20,15 @@ class PendulumSensorsNode : public SuiteNode {
 
  private:
   void process();
-  Pendulums pendulums_;
-  StepQueue<TruthStep> truth_q_;
-  StepQueue<PlatformStep> platform_q_;
+  PendulumSensors pendulums_;
+  StepQueue<VehicleTruth> truth_q_;
+  StepQueue<PlatformState> platform_q_;
   ros::Subscriber truth_sub_, platform_sub_;
-  GatedPublisher<PendulumAngles> angles_pub_, sample_pub_;
+  GatedPublisher<msg::PendulumAngles> angles_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::JointState> joints_pub_;
   int64_t k_ = 0, joint_stride_ = 1;
   std::string prefix_, platform_frame_;
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -33,12 +33,12 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "free_azimuth_ins/config/scenario.h"
+#include "free_azimuth_ins/math/rotation.h"
 #include "free_azimuth_ins/ros/messages.h"
 #include "free_azimuth_ins/ros/ros_params.h"
-#include "free_azimuth_ins/rotation.h"
-#include "free_azimuth_ins/scenario.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 // The joints the suite publishes on /joint_states (gyro_platform, pendulum_sensors), without
@@ -68,7 +68,7 @@ class PlatformVisualizerNode {
     Vector3d n_E = Vector3d::UnitZ(), n_I = Vector3d::UnitZ();  // true Up
     Matrix3d C_BtoE = Matrix3d::Identity();
     Quaterniond q_PtoI = Quaterniond::Identity();
-    PlatformStep platform;          // gimbal and precession angles for the joint states
+    PlatformState platform;         // gimbal and precession angles for the joint states
     double theta = 0.0, psi = 0.0;  // pendulums 7, 8, rad
     double lat_nav = 0.0, lon_nav = 0.0;
     Matrix3d C_PtoE_nav = Matrix3d::Identity();
@@ -77,10 +77,10 @@ class PlatformVisualizerNode {
   };
   enum : unsigned { kTruth = 1, kPlatform = 2, kPendulums = 4, kNav = 8, kAll = 15 };
 
-  void onTruth(const VehicleTruth::ConstPtr& m);
-  void onPlatform(const PlatformState::ConstPtr& m);
-  void onPendulums(const PendulumAngles::ConstPtr& m);
-  void onNav(const NavigationSolution::ConstPtr& m);
+  void onTruth(const msg::VehicleTruth::ConstPtr& m);
+  void onPlatform(const msg::PlatformState::ConstPtr& m);
+  void onPendulums(const msg::PendulumAngles::ConstPtr& m);
+  void onNav(const msg::NavigationSolution::ConstPtr& m);
   // The sample of a grid step (nullptr off the grid or far behind the newest one).
   Sample* slot(int64_t step, unsigned topic);
   void completed(int64_t step, Sample* s);
@@ -136,4 +136,4 @@ class PlatformVisualizerNode {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -9,9 +9,9 @@
 
 #include <ros/node_handle.h>
 
-#include "free_azimuth_ins/config_error.h"
+#include "free_azimuth_ins/config/config_error.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class RosParams {
@@ -35,4 +35,4 @@ class RosParams {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -14,13 +14,13 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 
-#include "free_azimuth_ins/closed_loop.h"
+#include "free_azimuth_ins/config/scenario.h"
+#include "free_azimuth_ins/loop/closed_loop.h"
 #include "free_azimuth_ins/ros/lockstep.h"
 #include "free_azimuth_ins/ros/messages.h"
 #include "free_azimuth_ins/ros/ros_params.h"
-#include "free_azimuth_ins/scenario.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 // Topic names (relative: remappable) and the parameter naming the scenario file.
@@ -169,4 +169,4 @@ class SuiteNode {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

@@ -9,9 +9,9 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include "free_azimuth_ins/ros/suite_node.h"
-#include "free_azimuth_ins/vehicle_motion.h"
+#include "free_azimuth_ins/scheme/vehicle_motion.h"
 
-namespace free_azimuth_ins {
+namespace fai {
 namespace ros_io {
 
 class VehicleMotionNode : public SuiteNode {
@@ -28,7 +28,7 @@ class VehicleMotionNode : public SuiteNode {
   void publishStep(int64_t k);
 
   VehicleMotion vehicle_;
-  GatedPublisher<VehicleTruth> truth_pub_, sample_pub_;
+  GatedPublisher<msg::VehicleTruth> truth_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   ros::Publisher clock_pub_;
   ros::Subscriber progress_sub_, errors_sub_, consumer_sub_;
@@ -46,4 +46,4 @@ class VehicleMotionNode : public SuiteNode {
 };
 
 }  // namespace ros_io
-}  // namespace free_azimuth_ins
+}  // namespace fai

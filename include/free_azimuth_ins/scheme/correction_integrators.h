@@ -1,0 +1,57 @@
+// Integrators 9 and 10 and the constant-moment devices 13 and 14 (Fig. 3).
+//   N12 = k * integral of theta,   N34 = -k * integral of psi          (2.35)
+//   N3 = H omega_x0,  N4 = -H omega_y0                                   (2.45), with H = kR/g
+// where omega_x0, omega_y0 are the platform's initial inertial rates about its x and y axes
+// for a platform that stays normal to S, (2.61); at rest (2.62). N56 = 0.
+#pragma once
+
+#include <string>
+
+#include "free_azimuth_ins/math/earth.h"
+#include "free_azimuth_ins/scheme/exchange.h"
+#include "free_azimuth_ins/scheme/signals.h"
+
+namespace fai {
+
+// Tuning (2.48): the integrators' gain k that makes the platform follow S for a given H.
+inline double tunedGain(double H, double R, double g) {
+  return H * g / R;
+}
+
+// Initial platform rates (2.61) for latitude lat0, East/North velocity over S (vE0, vN0) and
+// platform azimuth az0. With vE0 = vN0 = 0 this is (2.62).
+Eigen::Vector2d initialPlatformRates(double lat0, double vE0, double vN0, double az0,
+                                     const EarthModel& earth);
+// The same from vectors: omega0 = C_PtoI^T (n x v_I) / R (n: unit Up, v_I: inertial velocity).
+Vector3d initialPlatformRatesVector(const Matrix3d& C_PtoI, const Vector3d& n_I,
+                                    const Vector3d& v_I, double R);
+// The constant moments (2.45) N3 = H omega_x0, N4 = -H omega_y0.
+Eigen::Vector2d constantMoments(double H, const Eigen::Vector2d& omega0);
+
+struct CorrectionIntegratorsSpec {
+  double k = 0.0;                   // gain, N m / (rad s); tuned: k = H g / R (2.48)
+  double N3 = 0.0;                  // constant moment of device 13, N m
+  double N4 = 0.0;                  // constant moment of device 14, N m
+  double gain_error_12 = 0.0;       // relative scale-factor error of integrator 9
+  double gain_error_34 = 0.0;       // relative scale-factor error of integrator 10
+  double N12_0 = 0.0, N34_0 = 0.0;  // initial outputs, N m (0 in the seed)
+  ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of the moments (exchange.h)
+  void validate(const std::string& prefix) const;
+};
+
+class CorrectionIntegrators {
+ public:
+  CorrectionIntegrators(const CorrectionIntegratorsSpec& spec, double loop_step);
+  // Moments over the step [t_k, t_k+1] from the pendulum angles over it; advances to t_k+1.
+  CorrectionMoments update(const PendulumAngles& pendulums);
+  double N12() const { return N12_; }
+  double N34() const { return N34_; }
+
+ private:
+  CorrectionIntegratorsSpec spec_;
+  double h_;
+  int64_t step_ = 0;
+  double N12_, N34_;
+};
+
+}  // namespace fai

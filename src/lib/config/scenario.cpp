@@ -1,0 +1,64 @@
+#include "free_azimuth_ins/config/scenario.h"
+
+#include <cmath>
+
+#include "free_azimuth_ins/config/config_error.h"
+
+namespace fai {
+
+int64_t Scenario::steps() const {
+  return static_cast<int64_t>(std::llround(duration * loop_rate));
+}
+
+void Scenario::validate() const {
+  earth.validate("earth");
+  requireRange("duration", duration, 0.0, 1e8);
+  if (!(duration > 0.0))
+    throw ConfigError("duration", formatValue(duration), "must be > 0 s");
+  requireRange("loop_rate", loop_rate, 1e-3, 1e5);
+  const double n = duration * loop_rate;
+  if (std::fabs(n - std::round(n)) > 1e-6 * std::max(1.0, n))
+    throw ConfigError("duration", formatValue(duration),
+                      "must be a whole number of loop steps (1/loop_rate = " +
+                          formatValue(1.0 / loop_rate) + " s)");
+  requirePositive("output_interval", output_interval);
+  if (output_interval * loop_rate < 1.0 - 1e-9)
+    throw ConfigError("output_interval", formatValue(output_interval),
+                      "must be at least one loop step (" + formatValue(1.0 / loop_rate) + " s)");
+  if (!std::isnan(g))
+    requirePositive("scheme.g", g);
+  requirePositive("scheme.H", H);
+  if (!std::isnan(k))
+    requirePositive("scheme.k", k);
+  PendulumSensorsSpec p = pendulum;
+  p.g = schemeG();
+  p.validate("scheme.pendulum");
+  GyroPlatformSpec gy = gyro;
+  gy.H = H;
+  gy.validate("scheme.gyro");
+  requireRange("scheme.integrators.gain_error_12", integrator_gain_error_12, -0.5, 0.5);
+  requireRange("scheme.integrators.gain_error_34", integrator_gain_error_34, -0.5, 0.5);
+  if (route.kind == RouteConfig::Kind::kLegs)
+    route.legs.validate("route");
+  else
+    route.samples.validate();
+  requireAngleRange("initial.platform_azimuth_deg", initial.platform_azimuth, -720.0, 720.0);
+  requireAngleRange("initial.tilt_deg[0]", initial.tilt_x, -5.7, 5.7);
+  requireAngleRange("initial.tilt_deg[1]", initial.tilt_y, -5.7, 5.7);
+  requireAngleRange("initial.azimuth_error_deg", initial.azimuth_error, -180.0, 180.0);
+  requireRange("initial.position_error_m[0]", initial.position_error_east, -1e6, 1e6);
+  requireRange("initial.position_error_m[1]", initial.position_error_north, -1e6, 1e6);
+  requireRange("initial.velocity_error[0]", initial.velocity_error_east, -1e3, 1e3);
+  requireRange("initial.velocity_error[1]", initial.velocity_error_north, -1e3, 1e3);
+  requireAngleRange("navigation.pole_cap_deg", nav_pole_cap, 0.0, 45.0);
+  if (nav_substeps < 1 || nav_substeps > 1000)
+    throw ConfigError("navigation.substeps", std::to_string(nav_substeps), "must be in [1, 1000]");
+}
+
+std::shared_ptr<const Route> makeRoute(const Scenario& s) {
+  if (s.route.kind == RouteConfig::Kind::kLegs)
+    return std::make_shared<LegRoute>(s.route.legs, s.earth);
+  return std::make_shared<SampledRoute>(s.route.samples, s.earth);
+}
+
+}  // namespace fai

@@ -1,0 +1,336 @@
+#include "free_azimuth_ins/config/scenario_yaml.h"
+
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include "free_azimuth_ins/config/yaml_reader.h"
+#include "free_azimuth_ins/routes/track_file.h"
+
+namespace fai {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+LegSpec readLeg(YamlMap& m) {
+  LegSpec l;
+  const std::string type = m.choice("type", {"great_circle", "turn", "speed_change", "hold"}, "");
+  const double nan = LegSpec::kUnset;
+  if (type == "great_circle") {
+    l.type = LegSpec::Type::kGreatCircle;
+    l.duration = m.number("duration", nan);
+    l.distance = m.number("distance", nan);
+  } else if (type == "hold") {
+    l.type = LegSpec::Type::kHold;
+    l.duration = m.number("duration");
+  } else if (type == "turn") {
+    l.type = LegSpec::Type::kTurn;
+    l.heading_change = m.number("heading_change_deg", nan) * kDeg;
+    l.to_heading = m.number("to_heading_deg", nan) * kDeg;
+    l.rate = m.number("rate_deg_s") * kDeg;
+  } else {
+    l.type = LegSpec::Type::kSpeedChange;
+    l.to_speed = m.number("to_speed");
+    l.acceleration = m.number("acceleration");
+  }
+  m.finish();
+  return l;
+}
+
+SwaySpec readSway(YamlMap& m) {
+  SwaySpec s;
+  s.roll_amplitude = m.number("roll_amplitude_deg", 0.0) * kDeg;
+  s.roll_period = m.number("roll_period", s.roll_period);
+  s.roll_phase = m.number("roll_phase_deg", 0.0) * kDeg;
+  s.pitch_amplitude = m.number("pitch_amplitude_deg", 0.0) * kDeg;
+  s.pitch_period = m.number("pitch_period", s.pitch_period);
+  s.pitch_phase = m.number("pitch_phase_deg", 0.0) * kDeg;
+  m.finish();
+  return s;
+}
+
+// The track file of route.file: relative to the scenario file's directory (the directory part
+// of `source`; none for text loaded from memory, i.e. the working directory) unless absolute.
+// The joined path is normalised lexically ("a/b/../c" -> "a/c") when that names the same file,
+// so messages show the short form.
+std::string resolveTrackPath(const std::string& file, const std::string& source) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  if (p.is_absolute())
+    return file;
+  const fs::path joined = fs::path(source).parent_path() / p;
+  const fs::path normal = joined.lexically_normal();
+  std::error_code ec;
+  if (normal != joined && fs::equivalent(joined, normal, ec) && !ec)
+    return normal.string();
+  return joined.string();
+}
+
+// route: {type: track_file, file: ..., options}: the file read by loadTrackFile (track_file.h)
+// into a sampled route; its report lines become the scenario's notes.
+void readTrackRoute(YamlMap& r, const SwaySpec& sway, Scenario& sc) {
+  const std::string file = r.text("file", "");
+  if (file.empty())
+    r.fail("file", r.has("file") ? "''" : "(missing)",
+           "is required for type track_file: the track's path, relative to this file's "
+           "directory unless absolute");
+  TrackOptions opt;
+  opt.smoothing_time = r.number("smoothing_time", opt.smoothing_time);
+  opt.duplicates = r.choice("duplicates", {"error", "drop"}, "error") == "drop"
+                       ? TrackOptions::Duplicates::kDrop
+                       : TrackOptions::Duplicates::kError;
+  opt.duplicate_tolerance_m = r.number("duplicate_tolerance_m", opt.duplicate_tolerance_m);
+  opt.allow_gaps = r.choice("gaps", {"error", "allow"}, "error") == "allow";
+  opt.max_gap = r.numberOrAuto("max_gap");  // NaN (auto): 10 x the median step
+  opt.max_speed = r.number("max_speed", opt.max_speed);
+  opt.sway = sway;
+  const double min_speed =
+      r.number("min_speed_for_heading", SampledRouteSpec().min_speed_for_heading);
+  // The options and the Earth first, named by their keys and lines (the track loader would
+  // name them as "track.*" without a line).
+  try {
+    opt.validate("route");
+    sc.earth.validate("earth");
+  } catch (const ConfigError& e) {
+    throw ConfigError(r.locate(e.field()) + ": " + e.field(), e.value(), e.expected());
+  }
+  const std::string path = resolveTrackPath(file, r.source());
+  const std::string key = r.locate(r.field("file")) + ": " + r.field("file");
+  TrackLoadResult t;
+  try {
+    t = loadTrackFile(path, opt, sc.earth);
+  } catch (const ConfigError& e) {
+    if (e.field() == "track file")  // not readable: name the key, the value and the path tried
+      throw ConfigError(key, "'" + file + "'" + (path == file ? "" : " (" + path + ")"),
+                        e.expected());
+    // Bad data: the track loader names file:line, column and value; prefixed with the key.
+    throw ConfigError(key + ": " + e.field(), e.value(), e.expected());
+  }
+  sc.route.kind = RouteConfig::Kind::kSamples;
+  sc.route.samples = std::move(t.spec);
+  sc.route.samples.min_speed_for_heading = min_speed;
+  sc.notes.push_back(r.field("file") + ": " + (path == file ? path : file + " -> " + path));
+  for (const std::string& line : t.report)
+    sc.notes.push_back(path + ": " + line);
+}
+
+void readRoute(YamlMap& r, Scenario& sc) {
+  const std::string type =
+      r.choice("type", {"legs", "samples", "track_file", "navsatfix_bag"}, "legs");
+  // A bag needs rosbag, which this library does not use: scripts/simulate converts it.
+  if (type == "navsatfix_bag")
+    r.fail("type", "navsatfix_bag",
+           "is converted to a track file by scripts/simulate (rosrun free_azimuth_ins simulate "
+           "<scenario> --output <dir>: it runs bag_to_track and runs <dir>/scenario.yaml); "
+           "elsewhere convert it yourself (bag_to_track <bag> --topic <topic> --output "
+           "track.csv) and use type: track_file");
+  SwaySpec sway;
+  if (r.has("sway")) {
+    YamlMap sm = r.map("sway");
+    sway = readSway(sm);
+  } else {
+    r.node("sway");
+  }
+  if (type == "legs") {
+    sc.route.kind = RouteConfig::Kind::kLegs;
+    LegRouteSpec& L = sc.route.legs;
+    YamlMap st = r.map("start");
+    L.lat0 = st.number("lat_deg") * kDeg;
+    L.lon0 = st.number("lon_deg") * kDeg;
+    L.heading0 = st.number("heading_deg", 0.0) * kDeg;
+    L.speed0 = st.number("speed", 0.0);
+    st.finish();
+    L.jerk_max = r.number("jerk_max", L.jerk_max);
+    const YAML::Node legs = r.node("legs");
+    if (!legs.IsDefined() || !legs.IsSequence())
+      r.fail("legs", legs.IsDefined() ? "not a list" : "(missing)", "must be a list of legs");
+    for (size_t i = 0; i < legs.size(); ++i) {
+      YamlMap lm = r.child(legs[i], r.field("legs[" + std::to_string(i) + "]"));
+      L.legs.push_back(readLeg(lm));
+    }
+    L.sway = sway;
+  } else if (type == "track_file") {
+    readTrackRoute(r, sway, sc);
+  } else {
+    sc.route.kind = RouteConfig::Kind::kSamples;
+    SampledRouteSpec& S = sc.route.samples;
+    S.source = r.field("samples");
+    S.smoothing_time = r.number("smoothing_time", 0.0);
+    S.min_speed_for_heading = r.number("min_speed_for_heading", S.min_speed_for_heading);
+    const YAML::Node list = r.node("samples");
+    if (!list.IsDefined() || !list.IsSequence())
+      r.fail("samples", "not a list", "must be a list of [t, lat_deg, lon_deg (, heading_deg)]");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node row = list[i];
+      const std::string f = "samples[" + std::to_string(i) + "]";
+      if (!row.IsSequence() || row.size() < 3 || row.size() > 4)
+        throw ConfigError(r.where(row) + ": " + r.field(f), "a row of the wrong shape",
+                          "must be [t, lat_deg, lon_deg] or [t, lat_deg, lon_deg, heading_deg]");
+      double v[4];
+      for (size_t c = 0; c < row.size(); ++c) {
+        char* end = nullptr;
+        const std::string& s = row[c].Scalar();
+        v[c] = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0')
+          throw ConfigError(r.where(row[c]) + ": " + r.field(f + "[" + std::to_string(c) + "]"),
+                            "'" + s + "'", "must be a number");
+      }
+      RouteSample smp;
+      smp.t = v[0];
+      smp.lat = v[1] * kDeg;
+      smp.lon = v[2] * kDeg;
+      if (row.size() == 4)
+        smp.heading = v[3] * kDeg;
+      S.samples.push_back(smp);
+    }
+    S.sway = sway;
+  }
+  r.finish();
+}
+
+}  // namespace
+
+Scenario loadScenarioText(const std::string& text, const std::string& source) {
+  const YAML::Node root = parseYaml(text, source);
+  if (!root.IsDefined() || root.IsNull())
+    throw ConfigError(source, "the file", "is empty");
+  YamlMap top(root, source, "");
+  Scenario sc;
+  sc.name = top.text("name", "unnamed");
+  sc.description = top.text("description", "");
+  sc.duration = top.number("duration");
+  sc.loop_rate = top.number("loop_rate", sc.loop_rate);
+  sc.output_interval = top.number("output_interval", sc.output_interval);
+  {
+    const long long order = top.integer("exchange_order", 3);
+    if (!exchangeOrderFromInt(order, &sc.exchange_order))
+      throw ConfigError(
+          "exchange_order", std::to_string(order),
+          "must be 3 (step polynomials), 1 (first-order hold) or 0 (zero-order hold)");
+  }
+  sc.exchange_moments_only = top.boolean("exchange_moments_only", false);
+  if (top.has("earth")) {
+    YamlMap e = top.map("earth");
+    sc.earth.R = e.number("R", sc.earth.R);
+    sc.earth.U = e.number("U", sc.earth.U);
+    sc.earth.j = e.number("j", sc.earth.j);
+    e.finish();
+  } else {
+    top.node("earth");
+  }
+  if (top.has("scheme")) {
+    YamlMap s = top.map("scheme");
+    sc.g = s.numberOrAuto("g");
+    sc.H = s.number("H", sc.H);
+    sc.k = s.numberOrAuto("k");
+    if (s.has("pendulum")) {
+      YamlMap p = s.map("pendulum");
+      sc.pendulum.model = p.choice("model", {"small_angle", "exact"}, "small_angle") == "exact"
+                              ? PendulumSensorsSpec::Model::kExact
+                              : PendulumSensorsSpec::Model::kSmallAngle;
+      sc.pendulum.dynamics =
+          p.choice("dynamics", {"equilibrium", "second_order"}, "equilibrium") == "second_order"
+              ? PendulumSensorsSpec::Dynamics::kSecondOrder
+              : PendulumSensorsSpec::Dynamics::kEquilibrium;
+      sc.pendulum.period = p.number("period", sc.pendulum.period);
+      sc.pendulum.damping = p.number("damping", sc.pendulum.damping);
+      const std::vector<double> b = p.numbers("bias_deg", 2, {0.0, 0.0});
+      sc.pendulum.bias_theta = b[0] * kDeg;
+      sc.pendulum.bias_psi = b[1] * kDeg;
+      p.finish();
+    } else {
+      s.node("pendulum");
+    }
+    if (s.has("gyro")) {
+      YamlMap g = s.map("gyro");
+      const std::vector<double> d = g.numbers("drift_deg_h", 3, {0, 0, 0});
+      for (int i = 0; i < 3; ++i)
+        sc.gyro.drift[i] = d[i] * kDeg / 3600.0;
+      const std::vector<double> e = g.numbers("initial_precession_error_deg", 3, {0, 0, 0});
+      for (int i = 0; i < 3; ++i)
+        sc.gyro.initial_precession_error[i] = e[i] * kDeg;
+      sc.gyro.gimbal_lock_warning = g.number("gimbal_lock_warning_deg", 10.0) * kDeg;
+      if (g.has("stabilisation")) {
+        YamlMap st = g.map("stabilisation");
+        StabilisationSpec& S = sc.gyro.stabilisation;
+        S.enabled = st.boolean("enabled", S.enabled);
+        S.kp = st.number("kp", S.kp);
+        S.ki = st.number("ki", S.ki);
+        S.torque_limit = st.number("torque_limit", S.torque_limit);
+        S.viscous_friction = st.number("viscous_friction", S.viscous_friction);
+        S.coulomb_friction = st.number("coulomb_friction", S.coulomb_friction);
+        S.coulomb_rate_scale = st.number("coulomb_rate_scale", S.coulomb_rate_scale);
+        st.finish();
+      } else {
+        g.node("stabilisation");
+      }
+      g.finish();
+    } else {
+      s.node("gyro");
+    }
+    if (s.has("integrators")) {
+      YamlMap i = s.map("integrators");
+      sc.integrator_gain_error_12 = i.number("gain_error_12", 0.0);
+      sc.integrator_gain_error_34 = i.number("gain_error_34", 0.0);
+      i.finish();
+    } else {
+      s.node("integrators");
+    }
+    s.finish();
+  } else {
+    top.node("scheme");
+  }
+  {
+    YamlMap r = top.map("route");
+    readRoute(r, sc);
+  }
+  if (top.has("initial")) {
+    YamlMap i = top.map("initial");
+    InitialConditions& ic = sc.initial;
+    ic.platform_azimuth = i.number("platform_azimuth_deg", 0.0) * kDeg;
+    const std::vector<double> tilt = i.numbers("tilt_deg", 2, {0, 0});
+    ic.tilt_x = tilt[0] * kDeg;
+    ic.tilt_y = tilt[1] * kDeg;
+    ic.azimuth_error = i.number("azimuth_error_deg", 0.0) * kDeg;
+    const std::vector<double> p = i.numbers("position_error_m", 2, {0, 0});
+    ic.position_error_east = p[0];
+    ic.position_error_north = p[1];
+    const std::vector<double> v = i.numbers("velocity_error", 2, {0, 0});
+    ic.velocity_error_east = v[0];
+    ic.velocity_error_north = v[1];
+    const std::string m = i.choice("moments", {"general", "at_rest", "none"}, "general");
+    ic.moments = m == "general"   ? InitialConditions::Moments::kGeneral
+                 : m == "at_rest" ? InitialConditions::Moments::kAtRest
+                                  : InitialConditions::Moments::kNone;
+    i.finish();
+  } else {
+    top.node("initial");
+  }
+  if (top.has("navigation")) {
+    YamlMap n = top.map("navigation");
+    const std::string f =
+        n.choice("form", {"direction_cosine", "seed", "known_course"}, "direction_cosine");
+    sc.nav_form = f == "seed"           ? NavForm::kSeed
+                  : f == "known_course" ? NavForm::kKnownCourse
+                                        : NavForm::kDirectionCosine;
+    sc.nav_pole_cap = n.number("pole_cap_deg", 0.1) * kDeg;
+    sc.nav_substeps = static_cast<int>(n.integer("substeps", 1));
+    n.finish();
+  } else {
+    top.node("navigation");
+  }
+  top.finish();
+  try {
+    sc.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(top.locate(e.field()) + ": " + e.field(), e.value(), e.expected());
+  }
+  return sc;
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  return loadScenarioText(readTextFile(path), path);
+}
+
+}  // namespace fai

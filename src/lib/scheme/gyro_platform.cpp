@@ -1,0 +1,190 @@
+#include "free_azimuth_ins/scheme/gyro_platform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/math/attitude_integration.h"
+#include "free_azimuth_ins/scheme/gimbals.h"
+
+namespace fai {
+
+void StabilisationSpec::validate(const std::string& prefix) const {
+  requirePositive(prefix + ".kp", kp);
+  requireNonNegative(prefix + ".ki", ki);
+  requirePositive(prefix + ".torque_limit", torque_limit);
+  requireNonNegative(prefix + ".viscous_friction", viscous_friction);
+  requireNonNegative(prefix + ".coulomb_friction", coulomb_friction);
+  requirePositive(prefix + ".coulomb_rate_scale", coulomb_rate_scale);
+}
+
+void GyroPlatformSpec::validate(const std::string& prefix) const {
+  requirePositive(prefix + ".H", H);
+  for (int i = 0; i < 3; ++i) {
+    const std::string idx = "[" + std::to_string(i) + "]";
+    requireAngleRange(prefix + ".drift_deg_h" + idx, drift[i] * 3600.0, -3600.0, 3600.0);
+    requireAngleRange(prefix + ".initial_precession_error_deg" + idx, initial_precession_error[i],
+                      -57.0, 57.0);
+  }
+  requireAngleRange(prefix + ".gimbal_lock_warning_deg", gimbal_lock_warning, 0.0, 90.0);
+  stabilisation.validate(prefix + ".stabilisation");
+}
+
+GyroPlatform::GyroPlatform(const GyroPlatformSpec& spec, const Quaterniond& q_PtoI0,
+                           double loop_step, const Vector3d& N0)
+    : spec_(spec),
+      h_(loop_step),
+      q_PtoI_(q_PtoI0.normalized()),
+      e_(spec.initial_precession_error),
+      integ_(Vector3d::Zero()) {
+  spec_.validate("scheme.gyro");
+  requirePositive("loop step", loop_step);
+  // The pick-off loop is H e'' + kp e' + ki e = 0 (plus friction): keep its fastest rate, and
+  // the friction's, well resolved by the internal RK4 substeps.
+  const StabilisationSpec& st = spec_.stabilisation;
+  double rate =
+      st.viscous_friction / spec_.H + st.coulomb_friction / (st.coulomb_rate_scale * spec_.H);
+  if (st.enabled)
+    rate += st.kp / spec_.H + std::sqrt(st.ki / spec_.H);
+  substeps_ = std::max(1, static_cast<int>(std::ceil(h_ * rate / 0.2)));
+  if (!N0.allFinite())
+    throw ConfigError("gyro_platform initial moments", "non-finite", "finite");
+  omega_ = platformRate(N0, e_);
+}
+
+Vector3d GyroPlatform::platformRate(const Vector3d& N, const Vector3d& e) const {
+  const double H = spec_.H;
+  // (2.19) with sin(pi/2 + e) = cos e; the drift adds its rate about each axis.
+  return Vector3d((N.x() / H + spec_.drift.x()) / std::cos(e.x()),
+                  (-N.y() / H + spec_.drift.y()) / std::cos(e.y()),
+                  (-N.z() / H + spec_.drift.z()) / std::cos(e.z()));
+}
+
+GyroPlatform::Rates GyroPlatform::precessionRates(const Vector3d& e, const Vector3d& integ,
+                                                  const Vector3d& w, const Vector3d& omega_IB_B,
+                                                  const Matrix3d& C_PtoB, const Vector3d& q) const {
+  const StabilisationSpec& st = spec_.stabilisation;
+  Rates r;
+  r.saturated = false;
+  const Vector3d omega_BP_P = w - C_PtoB.transpose() * omega_IB_B;
+  const Vector3d qdot = gimbalRates(q, omega_BP_P);
+  r.friction = Vector3d::Zero();
+  if (st.viscous_friction > 0.0 || st.coulomb_friction > 0.0) {
+    for (int i = 0; i < 3; ++i)
+      r.friction[i] = -(st.viscous_friction * qdot[i] +
+                        st.coulomb_friction * std::tanh(qdot[i] / st.coulomb_rate_scale));
+  }
+  r.motor = Vector3d::Zero();
+  if (st.enabled) {
+    // Restoring moments in platform axes (signs from the three balance equations below), put
+    // on the gimbal motors through the suspension geometry, each motor saturating.
+    const Vector3d M_cmd(st.kp * e.x() + st.ki * integ.x(), -(st.kp * e.y() + st.ki * integ.y()),
+                         -(st.kp * e.z() + st.ki * integ.z()));
+    r.motor = gimbalAxesInPlatform(q).transpose() * M_cmd;
+    for (int i = 0; i < 3; ++i) {
+      if (std::fabs(r.motor[i]) > st.torque_limit) {
+        r.motor[i] = std::copysign(st.torque_limit, r.motor[i]);
+        r.saturated = true;
+      }
+    }
+  }
+  const Vector3d M = platformTorqueFromGimbalTorques(q, r.motor + r.friction);
+  const double H = spec_.H;
+  const Vector3d HP(-H * std::sin(e.x()), H * std::sin(e.y()), H * std::sin(e.z()));
+  // (2.4) with H_x = -H sin e_delta, H_y = H sin e_gamma, H_z = H sin e_epsilon.
+  r.e_dot = Vector3d(-(M.x() - w.y() * HP.z() + w.z() * HP.y()) / (H * std::cos(e.x())),
+                     (M.y() - w.z() * HP.x() + w.x() * HP.z()) / (H * std::cos(e.y())),
+                     (M.z() - w.x() * HP.y() + w.y() * HP.x()) / (H * std::cos(e.z())));
+  r.i_dot = st.enabled ? e : Vector3d::Zero();
+  return r;
+}
+
+PlatformState GyroPlatform::output(const VehicleTruth& truth) {
+  if (truth.step != step_)
+    throw std::invalid_argument("gyro_platform: truth for step " + std::to_string(truth.step) +
+                                " but the plant is at step " + std::to_string(step_));
+  const Matrix3d C_PtoI = q_PtoI_.toRotationMatrix();
+  const Matrix3d C_PtoB = truth.inertial.C_BtoI.transpose() * C_PtoI;
+  gimbal_ = gimbalAngles(C_PtoB, have_gimbal_ ? gimbal_ : Vector3d::Zero());
+  have_gimbal_ = true;
+  const Rates r = precessionRates(e_, integ_, omega_, truth.inertial.omega_IB_B, C_PtoB, gimbal_);
+  PlatformState p;
+  p.step = step_;
+  p.t = truth.t;
+  p.h = h_;
+  p.q_PtoI = q_PtoI_;
+  p.omega_IP_P = omega_;
+  p.rotvec_P = StepPoly3::taylor(h_, Vector3d::Zero(), omega_, omega_dot_, omega_ddot_);
+  // Second Magnus term of the rotation vector: (omega x omega') tau^3 / 12.
+  p.rotvec_P.c.col(3) += omega_.cross(omega_dot_) * (h_ * h_ * h_ / 12.0);
+  p.rotvec_P = handOn(p.rotvec_P, spec_.hand_on);
+  p.precession = Vector3d::Constant(M_PI / 2) + e_;
+  p.precession_rate = r.e_dot;
+  p.gimbal = gimbal_;
+  p.gimbal_rate = gimbalRates(gimbal_, omega_ - C_PtoB.transpose() * truth.inertial.omega_IB_B);
+  p.gimbal_lock_margin = std::fabs(std::cos(gimbal_.y()));
+  p.gimbal_lock_warning = p.gimbal_lock_margin < std::sin(spec_.gimbal_lock_warning);
+  p.motor_torque = r.motor;
+  p.friction_torque = r.friction;
+  p.motor_saturated = r.saturated;
+  return p;
+}
+
+void GyroPlatform::advance(const CorrectionMoments& m, const VehicleTruth& truth) {
+  if (m.step != step_ || truth.step != step_)
+    throw std::invalid_argument("gyro_platform: moments for step " + std::to_string(m.step) +
+                                " and truth for step " + std::to_string(truth.step) +
+                                " but the plant is at step " + std::to_string(step_));
+  const StabilisationSpec& st = spec_.stabilisation;
+  const bool has_friction = st.viscous_friction > 0.0 || st.coulomb_friction > 0.0;
+  auto moments = [&](double s) {
+    const Eigen::Vector2d n = m.moments.value(s);
+    return Vector3d(n.x() + m.N3, n.y() + m.N4, m.N56);
+  };
+  const int n = substeps_;
+  const double hs = h_ / n;
+  Matrix3d C_BtoI = truth.inertial.C_BtoI;
+  for (int i = 0; i < n; ++i) {
+    const double sa = double(i) / n, sb = double(i + 1) / n;
+    const Vector3d e_a = e_;
+    // The housings' precession (power stabilisation) by RK4: skipped when it is exactly at
+    // rest, which it is in the ideal scheme, so that the ideal platform stays exact.
+    if (has_friction || !e_.isZero(0.0) || !integ_.isZero(0.0)) {
+      const Matrix3d C_PtoB = C_BtoI.transpose() * q_PtoI_.toRotationMatrix();
+      const Vector3d q = gimbalAngles(C_PtoB, gimbal_);
+      auto f = [&](double s, const Vector3d& e, const Vector3d& integ, Vector3d* de, Vector3d* di) {
+        const Rates r = precessionRates(e, integ, platformRate(moments(s), e),
+                                        truth.omega_IB_B.value(s), C_PtoB, q);
+        *de = r.e_dot;
+        *di = r.i_dot;
+      };
+      Vector3d k1e, k1i, k2e, k2i, k3e, k3i, k4e, k4i;
+      const double sm = 0.5 * (sa + sb);
+      f(sa, e_, integ_, &k1e, &k1i);
+      f(sm, e_ + 0.5 * hs * k1e, integ_ + 0.5 * hs * k1i, &k2e, &k2i);
+      f(sm, e_ + 0.5 * hs * k2e, integ_ + 0.5 * hs * k2i, &k3e, &k3i);
+      f(sb, e_ + hs * k3e, integ_ + hs * k3i, &k4e, &k4i);
+      e_ += hs / 6.0 * (k1e + 2.0 * k2e + 2.0 * k3e + k4e);
+      integ_ += hs / 6.0 * (k1i + 2.0 * k2i + 2.0 * k3i + k4i);
+    }
+    const Vector3d e_b = e_;
+    auto omega = [&](double u) {  // u in [0, 1] over the substep
+      return platformRate(moments(sa + u * (sb - sa)), e_a + u * (e_b - e_a));
+    };
+    q_PtoI_ = q_PtoI_ * expQuat(magnusRotationVector(hs, omega));
+    q_PtoI_.normalize();
+    if (n > 1) {
+      auto omega_b = [&](double u) { return truth.omega_IB_B.value(sa + u * (sb - sa)); };
+      C_BtoI = C_BtoI * expSO3(magnusRotationVector(hs, omega_b));
+    }
+  }
+  omega_ = platformRate(moments(1.0), e_);
+  const Eigen::Vector2d d1 = m.moments.rate(1.0), d2 = m.moments.rate2(1.0);
+  const double H = spec_.H;
+  omega_dot_ = Vector3d(d1.x() / (H * std::cos(e_.x())), -d1.y() / (H * std::cos(e_.y())), 0.0);
+  omega_ddot_ = Vector3d(d2.x() / (H * std::cos(e_.x())), -d2.y() / (H * std::cos(e_.y())), 0.0);
+  ++step_;
+}
+
+}  // namespace fai
