@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "free_azimuth_ins/math/units.h"
+
 namespace fai {
 
 class ConfigError : public std::runtime_error {
@@ -59,7 +61,6 @@ inline void requireRange(const std::string& field, double v, double lo, double h
 }
 
 // Angles are held in radians but named, shown and bounded in degrees, as users write them.
-constexpr double kRadToDeg = 180.0 / M_PI;
 inline void requireAngleFinite(const std::string& field_deg, double rad) {
   requireFinite(field_deg, rad * kRadToDeg);
 }

@@ -1,4 +1,5 @@
 #include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/math/units.h"
 
 #include <cmath>
 #include <filesystem>
@@ -10,8 +11,6 @@
 namespace fai {
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 LegSpec readLeg(YamlMap& m) {
   LegSpec l;
@@ -26,9 +25,9 @@ LegSpec readLeg(YamlMap& m) {
     l.duration = m.number("duration");
   } else if (type == "turn") {
     l.type = LegSpec::Type::kTurn;
-    l.heading_change = m.number("heading_change_deg", nan) * kDeg;
-    l.to_heading = m.number("to_heading_deg", nan) * kDeg;
-    l.rate = m.number("rate_deg_s") * kDeg;
+    l.heading_change = m.number("heading_change_deg", nan) * kDegToRad;
+    l.to_heading = m.number("to_heading_deg", nan) * kDegToRad;
+    l.rate = m.number("rate_deg_s") * kDegToRad;
   } else {
     l.type = LegSpec::Type::kSpeedChange;
     l.to_speed = m.number("to_speed");
@@ -40,12 +39,12 @@ LegSpec readLeg(YamlMap& m) {
 
 SwaySpec readSway(YamlMap& m) {
   SwaySpec s;
-  s.roll_amplitude = m.number("roll_amplitude_deg", 0.0) * kDeg;
+  s.roll_amplitude = m.number("roll_amplitude_deg", 0.0) * kDegToRad;
   s.roll_period = m.number("roll_period", s.roll_period);
-  s.roll_phase = m.number("roll_phase_deg", 0.0) * kDeg;
-  s.pitch_amplitude = m.number("pitch_amplitude_deg", 0.0) * kDeg;
+  s.roll_phase = m.number("roll_phase_deg", 0.0) * kDegToRad;
+  s.pitch_amplitude = m.number("pitch_amplitude_deg", 0.0) * kDegToRad;
   s.pitch_period = m.number("pitch_period", s.pitch_period);
-  s.pitch_phase = m.number("pitch_phase_deg", 0.0) * kDeg;
+  s.pitch_phase = m.number("pitch_phase_deg", 0.0) * kDegToRad;
   m.finish();
   return s;
 }
@@ -136,9 +135,9 @@ void readRoute(YamlMap& r, Scenario& sc) {
     sc.route.kind = RouteConfig::Kind::kLegs;
     LegRouteSpec& L = sc.route.legs;
     YamlMap st = r.map("start");
-    L.lat0 = st.number("lat_deg") * kDeg;
-    L.lon0 = st.number("lon_deg") * kDeg;
-    L.heading0 = st.number("heading_deg", 0.0) * kDeg;
+    L.lat0 = st.number("lat_deg") * kDegToRad;
+    L.lon0 = st.number("lon_deg") * kDegToRad;
+    L.heading0 = st.number("heading_deg", 0.0) * kDegToRad;
     L.speed0 = st.number("speed", 0.0);
     st.finish();
     L.jerk_max = r.number("jerk_max", L.jerk_max);
@@ -178,10 +177,10 @@ void readRoute(YamlMap& r, Scenario& sc) {
       }
       RouteSample smp;
       smp.t = v[0];
-      smp.lat = v[1] * kDeg;
-      smp.lon = v[2] * kDeg;
+      smp.lat = v[1] * kDegToRad;
+      smp.lon = v[2] * kDegToRad;
       if (row.size() == 4)
-        smp.heading = v[3] * kDeg;
+        smp.heading = v[3] * kDegToRad;
       S.samples.push_back(smp);
     }
     S.sway = sway;
@@ -236,8 +235,8 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
       sc.pendulum.period = p.number("period", sc.pendulum.period);
       sc.pendulum.damping = p.number("damping", sc.pendulum.damping);
       const std::vector<double> b = p.numbers("bias_deg", 2, {0.0, 0.0});
-      sc.pendulum.bias_theta = b[0] * kDeg;
-      sc.pendulum.bias_psi = b[1] * kDeg;
+      sc.pendulum.bias_theta = b[0] * kDegToRad;
+      sc.pendulum.bias_psi = b[1] * kDegToRad;
       p.finish();
     } else {
       s.node("pendulum");
@@ -246,11 +245,11 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
       YamlMap g = s.map("gyro");
       const std::vector<double> d = g.numbers("drift_deg_h", 3, {0, 0, 0});
       for (int i = 0; i < 3; ++i)
-        sc.gyro.drift[i] = d[i] * kDeg / 3600.0;
+        sc.gyro.drift[i] = d[i] * kDegToRad / 3600.0;
       const std::vector<double> e = g.numbers("initial_precession_error_deg", 3, {0, 0, 0});
       for (int i = 0; i < 3; ++i)
-        sc.gyro.initial_precession_error[i] = e[i] * kDeg;
-      sc.gyro.gimbal_lock_warning = g.number("gimbal_lock_warning_deg", 10.0) * kDeg;
+        sc.gyro.initial_precession_error[i] = e[i] * kDegToRad;
+      sc.gyro.gimbal_lock_warning = g.number("gimbal_lock_warning_deg", 10.0) * kDegToRad;
       if (g.has("stabilisation")) {
         YamlMap st = g.map("stabilisation");
         StabilisationSpec& S = sc.gyro.stabilisation;
@@ -288,11 +287,11 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
   if (top.has("initial")) {
     YamlMap i = top.map("initial");
     InitialConditions& ic = sc.initial;
-    ic.platform_azimuth = i.number("platform_azimuth_deg", 0.0) * kDeg;
+    ic.platform_azimuth = i.number("platform_azimuth_deg", 0.0) * kDegToRad;
     const std::vector<double> tilt = i.numbers("tilt_deg", 2, {0, 0});
-    ic.tilt_x = tilt[0] * kDeg;
-    ic.tilt_y = tilt[1] * kDeg;
-    ic.azimuth_error = i.number("azimuth_error_deg", 0.0) * kDeg;
+    ic.tilt_x = tilt[0] * kDegToRad;
+    ic.tilt_y = tilt[1] * kDegToRad;
+    ic.azimuth_error = i.number("azimuth_error_deg", 0.0) * kDegToRad;
     const std::vector<double> p = i.numbers("position_error_m", 2, {0, 0});
     ic.position_error_east = p[0];
     ic.position_error_north = p[1];
@@ -314,7 +313,7 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
     sc.nav_form = f == "seed"           ? NavForm::kSeed
                   : f == "known_course" ? NavForm::kKnownCourse
                                         : NavForm::kDirectionCosine;
-    sc.nav_pole_cap = n.number("pole_cap_deg", 0.1) * kDeg;
+    sc.nav_pole_cap = n.number("pole_cap_deg", 0.1) * kDegToRad;
     sc.nav_substeps = static_cast<int>(n.integer("substeps", 1));
     n.finish();
   } else {

@@ -1,4 +1,5 @@
 #include "free_azimuth_ins/routes/track_file.h"
+#include "free_azimuth_ins/math/units.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +18,6 @@ namespace fai {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kGapFactor = 10.0;     // automatic max_gap: this many median steps
 constexpr size_t kMaxListedLines = 20;  // line numbers listed per report note
 

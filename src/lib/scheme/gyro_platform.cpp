@@ -6,6 +6,7 @@
 
 #include "free_azimuth_ins/config/config_error.h"
 #include "free_azimuth_ins/math/attitude_integration.h"
+#include "free_azimuth_ins/math/rk4.h"
 #include "free_azimuth_ins/scheme/gimbals.h"
 
 namespace fai {
@@ -153,20 +154,20 @@ void GyroPlatform::advance(const CorrectionMoments& m, const VehicleTruth& truth
     if (has_friction || !e_.isZero(0.0) || !integ_.isZero(0.0)) {
       const Matrix3d C_PtoB = C_BtoI.transpose() * q_PtoI_.toRotationMatrix();
       const Vector3d q = gimbalAngles(C_PtoB, gimbal_);
-      auto f = [&](double s, const Vector3d& e, const Vector3d& integ, Vector3d* de, Vector3d* di) {
-        const Rates r = precessionRates(e, integ, platformRate(moments(s), e),
+      using Vector6d = Eigen::Matrix<double, 6, 1>;  // (e, integ)
+      auto f = [&](double s, const Vector6d& y) {
+        const Vector3d e = y.head<3>();
+        const Rates r = precessionRates(e, y.tail<3>(), platformRate(moments(s), e),
                                         truth.omega_IB_B.value(s), C_PtoB, q);
-        *de = r.e_dot;
-        *di = r.i_dot;
+        Vector6d d;
+        d << r.e_dot, r.i_dot;
+        return d;
       };
-      Vector3d k1e, k1i, k2e, k2i, k3e, k3i, k4e, k4i;
-      const double sm = 0.5 * (sa + sb);
-      f(sa, e_, integ_, &k1e, &k1i);
-      f(sm, e_ + 0.5 * hs * k1e, integ_ + 0.5 * hs * k1i, &k2e, &k2i);
-      f(sm, e_ + 0.5 * hs * k2e, integ_ + 0.5 * hs * k2i, &k3e, &k3i);
-      f(sb, e_ + hs * k3e, integ_ + hs * k3i, &k4e, &k4i);
-      e_ += hs / 6.0 * (k1e + 2.0 * k2e + 2.0 * k3e + k4e);
-      integ_ += hs / 6.0 * (k1i + 2.0 * k2i + 2.0 * k3i + k4i);
+      Vector6d y;
+      y << e_, integ_;
+      y = rk4Step(f, y, hs, sa, 0.5 * (sa + sb), sb);
+      e_ = y.head<3>();
+      integ_ = y.tail<3>();
     }
     const Vector3d e_b = e_;
     auto omega = [&](double u) {  // u in [0, 1] over the substep

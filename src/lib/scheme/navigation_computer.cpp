@@ -5,6 +5,7 @@
 
 #include "free_azimuth_ins/config/config_error.h"
 #include "free_azimuth_ins/math/attitude_integration.h"
+#include "free_azimuth_ins/math/rk4.h"
 
 namespace fai {
 
@@ -122,9 +123,7 @@ NavigationSolution NavigationComputer::update(const CorrectionMoments& m,
       const double ds = 1.0 / n, dt = h_ / n;
       for (int i = 0; i < n; ++i) {
         const double s = i * ds;
-        const Vector3d k1 = f(s, y), k2 = f(s + 0.5 * ds, y + 0.5 * dt * k1),
-                       k3 = f(s + 0.5 * ds, y + 0.5 * dt * k2), k4 = f(s + ds, y + dt * k3);
-        y += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        y = rk4Step(f, y, dt, s, s + 0.5 * ds, s + ds);
       }
       if (!y.allFinite() || std::fabs(std::cos(y.x())) < cap) {
         status_ = NavStatus::kNearPole;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/math/rk4.h"
 
 namespace fai {
 
@@ -64,20 +65,22 @@ PendulumAngles PendulumSensors::update(const PlatformState& platform, const Vehi
     now = angle_;
     // Linear pendulum about the moving equilibrium, RK4 through the Gauss nodes to the end.
     const int n_sub = std::max(1, static_cast<int>(std::ceil(h_ / (spec_.period / 40.0))));
-    auto acc = [&](double s, const Eigen::Vector2d& a, const Eigen::Vector2d& r) {
-      return Eigen::Vector2d(wn * wn * (equilibrium(s) - a) - 2.0 * z * wn * r);
+    // State (angle, rate).
+    auto f = [&](double s, const Eigen::Vector4d& y) {
+      Eigen::Vector4d d;
+      d << y.tail<2>(), wn * wn * (equilibrium(s) - y.head<2>()) - 2.0 * z * wn * y.tail<2>();
+      return d;
     };
     auto integrate = [&](double sa, double sb) {
       const int n = std::max(1, static_cast<int>(std::ceil((sb - sa) * n_sub)));
       const double ds = (sb - sa) / n, dt = ds * h_;
       for (int i = 0; i < n; ++i) {
         const double s0 = sa + i * ds, sm = s0 + 0.5 * ds, s1 = s0 + ds;
-        const Eigen::Vector2d a1 = rate_, b1 = acc(s0, angle_, rate_);
-        const Eigen::Vector2d a2 = rate_ + 0.5 * dt * b1, b2 = acc(sm, angle_ + 0.5 * dt * a1, a2);
-        const Eigen::Vector2d a3 = rate_ + 0.5 * dt * b2, b3 = acc(sm, angle_ + 0.5 * dt * a2, a3);
-        const Eigen::Vector2d a4 = rate_ + dt * b3, b4 = acc(s1, angle_ + dt * a3, a4);
-        angle_ += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-        rate_ += dt / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4);
+        Eigen::Vector4d y;
+        y << angle_, rate_;
+        y = rk4Step(f, y, dt, s0, sm, s1);
+        angle_ = y.head<2>();
+        rate_ = y.tail<2>();
       }
     };
     double s = 0.0;
