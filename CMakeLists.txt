@@ -136,6 +136,9 @@ if(CATKIN_ENABLE_TESTING)
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
   foreach(t test_urdf test_report test_bag_to_track test_node_params)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py)  # catkin would only fail at run time
+      message(FATAL_ERROR "test/${t}.py, listed as a Python test, does not exist")
+    endif()
     catkin_run_tests_target(pyunit ${t} pyunit-${t}.xml
       COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py --junit-xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-${t}.xml"
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -143,16 +146,12 @@ if(CATKIN_ENABLE_TESTING)
   # rostests: the node suite, each with its own master (rostest starts one on a free port).
   find_package(rostest REQUIRED)
   foreach(t suite_composed suite_separate suite_known_course node_faults replay record)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
-      add_rostest(test/rostest/${t}.test)
-    endif()
+    add_rostest(test/rostest/${t}.test)
   endforeach()
   foreach(t ${FAI_GTESTS})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.cpp)
-      catkin_add_gtest(${t} test/${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-      target_link_libraries(${t} free_azimuth_ins_config free_azimuth_ins_analysis gtest_main)
-      target_include_directories(${t} PRIVATE test)
-    endif()
+    catkin_add_gtest(${t} test/${t}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${t} free_azimuth_ins_config free_azimuth_ins_analysis gtest_main)
+    target_include_directories(${t} PRIVATE test)
   endforeach()
 endif()
 
@@ -170,9 +169,47 @@ target_link_libraries(platform_visualizer free_azimuth_ins_ros ${urdfdom_LIBRARI
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(t robot_description_errors view_tf rviz_screenshot)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${t}.test)
-      add_rostest(test/rostest/${t}.test DEPENDENCIES platform_visualizer)
-    endif()
+    add_rostest(test/rostest/${t}.test DEPENDENCIES platform_visualizer)
   endforeach()
 endif()
 # --- end visualisation ---
+
+# --- install ---
+# catkin_make install / cmake --install: the programs into lib/free_azimuth_ins (where rosrun,
+# roslaunch and scripts/simulate's find_in_workspaces look), the libraries they link into lib,
+# the headers, and launch/config/urdf/rviz into share/free_azimuth_ins (what $(find
+# free_azimuth_ins) gives from an install space). The messages install themselves
+# (generate_messages). test/test_install.py checks a run from an install space.
+set(FAI_INSTALLED_LIBRARIES free_azimuth_ins_core free_azimuth_ins_config free_azimuth_ins_ros)
+set(FAI_INSTALLED_PROGRAMS composed_suite vehicle_motion gyro_platform pendulum_sensors
+  correction_integrators navigation_computer nav_error_monitor platform_visualizer
+  simulate_library)
+install(TARGETS ${FAI_INSTALLED_LIBRARIES}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS ${FAI_INSTALLED_PROGRAMS} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Everything the install needs, and nothing else (no benchmarks, no analysis library): with
+# -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON, `make installed_targets && make install` installs
+# without building all (test_install.py's temporary build, ~20% less to compile).
+add_custom_target(installed_targets)
+add_dependencies(installed_targets ${FAI_INSTALLED_LIBRARIES} ${FAI_INSTALLED_PROGRAMS}
+  ${PROJECT_NAME}_generate_messages)
+# The user-facing scripts (the others, make_screenshots.py and the set-up scripts, work from the
+# source tree only). simulate runs bag_to_track from its own directory: both go here.
+catkin_install_python(PROGRAMS
+    scripts/simulate
+    scripts/record_run
+    scripts/bag_to_track
+    scripts/report.py
+    scripts/make_urdf.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  # Builds and installs a second copy into a temporary prefix and runs it from there (~3 min).
+  catkin_run_tests_target(pyunit test_install pyunit-test_install.xml
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_install.py --junit-xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-test_install.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+# --- end install ---
