@@ -35,6 +35,14 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rostopic</exec_depend>
+  <!-- The Python scripts: simulate (roslaunch, catkin's find_in_workspaces, yaml), record_run and
+       the Python block (rospy), report.py (numpy, matplotlib). -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>catkin</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -26,8 +26,11 @@ from std_msgs.msg import String
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
 TOOL = os.path.join(ROOT, "scripts", "bag_to_track")
-SIMULATE_LIBRARY = os.path.join(ROOT, "build", "devel", "lib", "free_azimuth_ins",
-                                "simulate_library")
+sys.path.insert(0, HERE)
+from devel_space import devel_prefix  # noqa: E402
+
+DEVEL = devel_prefix(ROOT)  # <ws>/devel in a catkin workspace, else build/devel
+SIMULATE_LIBRARY = os.path.join(DEVEL, "lib", "free_azimuth_ins", "simulate_library")
 NO_BUILD = "the package is not built (no %s): run make -C build first" % SIMULATE_LIBRARY
 
 R = 6371000.0
@@ -60,7 +63,7 @@ def write_bag(path, messages):
 def devel_env():
     """The environment of build/devel/setup.bash (the package's launch files and generated
     messages, as `source build/devel/setup.bash` gives them), for running the suite."""
-    setup = os.path.join(ROOT, "build", "devel", "setup.bash")
+    setup = os.path.join(DEVEL, "setup.bash")
     p = subprocess.run(["bash", "-c", 'set +u; source "$0" >/dev/null && env -0', setup],
                        capture_output=True, check=True)
     return dict(kv.split("=", 1) for kv in p.stdout.decode().split("\0") if "=" in kv)

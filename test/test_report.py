@@ -285,7 +285,10 @@ else:
     NO_ROSBAG = ""
 
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
-DEVEL_SETUP = os.path.join(ROOT, "build", "devel", "setup.bash")
+sys.path.insert(0, HERE)
+from devel_space import devel_prefix  # noqa: E402
+
+DEVEL_SETUP = os.path.join(devel_prefix(ROOT), "setup.bash")  # <ws>/devel in a workspace
 NO_BUILD = ("the package is not built (no %s): build it (make -C build) to test reading a "
             "recorded run's bag" % DEVEL_SETUP)
 
