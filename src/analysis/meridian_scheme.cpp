@@ -135,10 +135,6 @@ const double* MeridianProfile::breakpointsIn(double t0, double t1, int* count) c
 // ---------------------------------------------------------------------------------------------
 // Parameters.
 
-const char* pendulumName(MeridianSchemeSpec::Pendulum p) {
-  return p == MeridianSchemeSpec::Pendulum::kExact ? "exact" : "small_angle";
-}
-
 void MeridianSchemeSpec::validate(const std::string& prefix) const {
   requirePositive(prefix + ".R", R);
   requirePositive(prefix + ".j", j);
@@ -291,10 +287,6 @@ double MeridianPrediction::alpha(double t) const {
   }
   // (1.15) plus the forced response of (1.10).
   return alpha0_ * std::cos(k * t) + alpha0dot_ / k * std::sin(k * t) + c_ / k * conv;
-}
-
-double predictAlpha(const MeridianSchemeSpec& spec, const MeridianProfile& profile, double t) {
-  return MeridianPrediction(spec, profile).alpha(t);
 }
 
 }  // namespace fai

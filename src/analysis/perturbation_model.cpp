@@ -145,13 +145,4 @@ TiltState PerturbationModel::state(const TiltInitial& x0, double t) const {
   return out;
 }
 
-std::vector<TiltState> PerturbationModel::history(const TiltInitial& x0,
-                                                  const std::vector<double>& times) const {
-  std::vector<TiltState> out;
-  out.reserve(times.size());
-  for (double t : times)
-    out.push_back(state(x0, t));
-  return out;
-}
-
 }  // namespace fai

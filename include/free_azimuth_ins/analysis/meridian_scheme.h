@@ -92,7 +92,6 @@ struct MeridianSchemeSpec {
   ExchangeOrder exchange_order = ExchangeOrder::kStepPolynomial;
   void validate(const std::string& prefix = "meridian.scheme") const;  // throws ConfigError
 };
-const char* pendulumName(MeridianSchemeSpec::Pendulum p);
 
 // k1, m and psi0 with the defaults of (1.11) and (1.20) filled in from the profile's start.
 struct MeridianParameters {
@@ -161,8 +160,5 @@ class MeridianPrediction {
   MeridianProfile profile_;
   double k_, c_, alpha0_, alpha0dot_;
 };
-
-// One-off form of MeridianPrediction::alpha (builds the prediction on every call).
-double predictAlpha(const MeridianSchemeSpec& spec, const MeridianProfile& profile, double t);
 
 }  // namespace fai

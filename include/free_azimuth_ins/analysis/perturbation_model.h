@@ -87,7 +87,6 @@ class PerturbationModel {
   // Exact solution of (3.22) at physical time t (s from the initial instant) by modal
   // decomposition: each mode coordinate q = e . x obeys q'' + omega^2 q = 0.
   TiltState state(const TiltInitial& x0, double t) const;
-  std::vector<TiltState> history(const TiltInitial& x0, const std::vector<double>& times) const;
 
  private:
   PerturbationParams p_;

@@ -70,7 +70,6 @@ class YamlMap {
 
 // Parses YAML text; syntax errors become ConfigError with the line.
 YAML::Node parseYaml(const std::string& text, const std::string& source);
-YAML::Node loadYamlFile(const std::string& path);
 // The whole file; ConfigError naming it if it cannot be read.
 std::string readTextFile(const std::string& path);
 

@@ -15,7 +15,6 @@ enum class ExchangeOrder {
   kFirstOrderHold = 1,  // value and rate at t_k
   kStepPolynomial = 3,  // the block's full polynomial (default): exact step integrals
 };
-const char* exchangeOrderName(ExchangeOrder o);
 // 0, 1 or 3 (the scenario key exchange_order); false for anything else.
 bool exchangeOrderFromInt(long long value, ExchangeOrder* out);
 

@@ -29,7 +29,6 @@ struct PendulumSensorsSpec {
   ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of the angles (exchange.h)
   void validate(const std::string& prefix) const;
 };
-const char* pendulumModelName(PendulumSensorsSpec::Model m);
 
 // Equilibrium angles (theta, psi) for a specific force in platform axes.
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f_P);

@@ -38,10 +38,6 @@ std::string readTextFile(const std::string& path) {
   return ss.str();
 }
 
-YAML::Node loadYamlFile(const std::string& path) {
-  return parseYaml(readTextFile(path), path);
-}
-
 YamlMap::YamlMap(const YAML::Node& node, std::string source, std::string path)
     : node_(node),
       source_(std::move(source)),

@@ -2,18 +2,6 @@
 
 namespace fai {
 
-const char* exchangeOrderName(ExchangeOrder o) {
-  switch (o) {
-    case ExchangeOrder::kZeroOrderHold:
-      return "zero_order_hold";
-    case ExchangeOrder::kFirstOrderHold:
-      return "first_order_hold";
-    case ExchangeOrder::kStepPolynomial:
-      return "step_polynomial";
-  }
-  return "?";
-}
-
 bool exchangeOrderFromInt(long long value, ExchangeOrder* out) {
   switch (value) {
     case 0:

@@ -16,10 +16,6 @@ void PendulumSensorsSpec::validate(const std::string& prefix) const {
   requireAngleRange(prefix + ".bias_deg[1]", bias_psi, -5.7, 5.7);
 }
 
-const char* pendulumModelName(PendulumSensorsSpec::Model m) {
-  return m == PendulumSensorsSpec::Model::kSmallAngle ? "small_angle" : "exact";
-}
-
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f) {
   if (spec.model == PendulumSensorsSpec::Model::kSmallAngle)
     return Eigen::Vector2d(-f.y() / spec.g, f.x() / spec.g);  // (2.33)
