@@ -138,10 +138,8 @@ void NavErrorMonitorNode::finish(bool interrupted, const std::string& note) {
     return;
   finished_ = true;
   SummaryInfo info;
-  info.scenario = scenario_.name;
+  info.setScenario(scenario_);
   info.mode = "ros";
-  info.duration = scenario_.duration;
-  info.loop_rate = scenario_.loop_rate;
   info.loop_steps = stats_.samples > 0 ? std::llround(stats_.t_end / setup_.h) + 1 : 0;
   info.wall_time = (ros::WallTime::now() - start_wall_).toSec();
   info.interrupted = interrupted;

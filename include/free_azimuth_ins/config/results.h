@@ -57,7 +57,19 @@ struct SummaryInfo {
   double wall_time = 0.0;
   bool interrupted = false;
   std::string note;
+  // The constants the run used, auto values resolved (scheme g = earth.j, k = H g / R (2.48)),
+  // so that reports need not guess them: written as the summary's earth, scheme and navigation
+  // sections when set (setScenario()).
+  bool has_constants = false;
+  EarthModel earth;
+  double g = 0.0, H = 0.0, k = 0.0;
+  NavForm nav_form = NavForm::kDirectionCosine;
+  double nav_pole_cap = 0.0;  // rad
+
+  // The scenario's name, duration, loop rate and constants.
+  void setScenario(const Scenario& sc);
 };
+// summary.yaml, emitted with yaml-cpp: any scenario name or note gives valid YAML.
 void writeSummary(const std::string& path, const SummaryInfo& info, const RunStats& stats);
 
 }  // namespace fai

@@ -1,13 +1,12 @@
 #include "free_azimuth_ins/config/results.h"
+#include "free_azimuth_ins/math/units.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace fai {
+#include <yaml-cpp/yaml.h>
 
-namespace {
-constexpr double kRad2Deg = 180.0 / M_PI;
-}
+namespace fai {
 
 ResultRow makeRow(const LoopSample& s) {
   ResultRow r;
@@ -78,7 +77,7 @@ void ResultsCsv::flush() {
 }
 
 void ResultsCsv::write(const ResultRow& r) {
-  const double d = kRad2Deg;
+  const double d = kRadToDeg;
   // %.17g round-trips doubles, so equal runs give byte-identical files.
   std::fprintf(f_,
                "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
@@ -90,38 +89,84 @@ void ResultsCsv::write(const ResultRow& r) {
                r.precession.z() * d);
 }
 
+void SummaryInfo::setScenario(const Scenario& sc) {
+  scenario = sc.name;
+  duration = sc.duration;
+  loop_rate = sc.loop_rate;
+  has_constants = true;
+  earth = sc.earth;
+  g = sc.schemeG();
+  H = sc.H;
+  k = sc.gain();
+  nav_form = sc.nav_form;
+  nav_pole_cap = sc.nav_pole_cap;
+}
+
 void writeSummary(const std::string& path, const SummaryInfo& info, const RunStats& s) {
+  const double sim = s.t_end;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);  // %.17g: doubles round-trip, equal runs give equal summaries
+  // Free text is always double-quoted (escaped), as the summary always wrote it: readers that
+  // only strip the quotes keep working, and a quote, colon or newline stays valid YAML.
+  const auto text = [&out](const char* key, const std::string& v) {
+    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << v;
+  };
+  const auto num = [&out](const char* key, auto v) { out << YAML::Key << key << YAML::Value << v; };
+  const auto num6 = [&out](const char* key, double v, int digits) {
+    out << YAML::Key << key << YAML::Value << YAML::DoublePrecision(digits) << v;
+  };
+  out << YAML::Comment("free_azimuth_ins run summary");
+  out << YAML::BeginMap;
+  text("scenario", info.scenario);
+  out << YAML::Key << "mode" << YAML::Value << info.mode;
+  out << YAML::Key << "interrupted" << YAML::Value << info.interrupted;
+  num("duration_s", info.duration);
+  num("simulated_s", sim);
+  num("loop_rate_hz", info.loop_rate);
+  num("steps", static_cast<long long>(info.loop_steps));
+  num("samples", static_cast<long long>(s.samples));
+  num("max_position_error_m", s.max_pos_error);
+  num("max_position_error_at_s", s.max_pos_error_t);
+  num("final_position_error_m", s.final_pos_error);
+  num("max_tilt_rad", s.max_tilt);
+  num("final_tilt_rad", s.final_tilt);
+  num("max_azimuth_error_rad", s.max_azimuth_error);
+  num("nav_invalid_samples", static_cast<long long>(s.nav_invalid_steps));
+  num("gimbal_lock_warning_samples", static_cast<long long>(s.gimbal_lock_warning_steps));
+  num("motor_saturated_samples", static_cast<long long>(s.motor_saturated_steps));
+  num6("wall_time_s", info.wall_time, 9);  // microseconds up to 1000 s
+  num6("realtime_factor", info.wall_time > 0 ? sim / info.wall_time : 0.0, 6);
+  num6("steps_per_second", info.wall_time > 0 ? double(info.loop_steps) / info.wall_time : 0.0, 6);
+  if (info.has_constants) {
+    // In the scenario file's keys and units (REFERENCE.yaml), auto values resolved.
+    out << YAML::Key << "earth" << YAML::Value << YAML::BeginMap;
+    // wgs84: the truth's Earth; R and j are then the sphere the scheme is tuned to.
+    out << YAML::Key << "model" << YAML::Value << earthShapeName(info.earth.model);
+    num("R", info.earth.R);
+    num("U", info.earth.U);
+    num("j", info.earth.j);
+    out << YAML::EndMap;
+    out << YAML::Key << "scheme" << YAML::Value << YAML::BeginMap;
+    num("g", info.g);
+    num("H", info.H);
+    num("k", info.k);
+    out << YAML::EndMap;
+    out << YAML::Key << "navigation" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "form" << YAML::Value << navFormName(info.nav_form);
+    num("pole_cap_deg", info.nav_pole_cap * kRadToDeg);
+    out << YAML::EndMap;
+  }
+  if (!info.note.empty())
+    text("note", info.note);
+  out << YAML::EndMap;
+  if (!out.good())
+    throw std::runtime_error("cannot write " + path + ": " + out.GetLastError());
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f)
     throw std::runtime_error("cannot write " + path);
-  const double sim = s.t_end;
-  std::fprintf(f, "# free_azimuth_ins run summary\n");
-  std::fprintf(f, "scenario: \"%s\"\n", info.scenario.c_str());
-  std::fprintf(f, "mode: %s\n", info.mode.c_str());
-  std::fprintf(f, "interrupted: %s\n", info.interrupted ? "true" : "false");
-  std::fprintf(f, "duration_s: %.17g\n", info.duration);
-  std::fprintf(f, "simulated_s: %.17g\n", sim);
-  std::fprintf(f, "loop_rate_hz: %.17g\n", info.loop_rate);
-  std::fprintf(f, "steps: %lld\n", static_cast<long long>(info.loop_steps));
-  std::fprintf(f, "samples: %lld\n", static_cast<long long>(s.samples));
-  std::fprintf(f, "max_position_error_m: %.17g\n", s.max_pos_error);
-  std::fprintf(f, "max_position_error_at_s: %.17g\n", s.max_pos_error_t);
-  std::fprintf(f, "final_position_error_m: %.17g\n", s.final_pos_error);
-  std::fprintf(f, "max_tilt_rad: %.17g\n", s.max_tilt);
-  std::fprintf(f, "final_tilt_rad: %.17g\n", s.final_tilt);
-  std::fprintf(f, "max_azimuth_error_rad: %.17g\n", s.max_azimuth_error);
-  std::fprintf(f, "nav_invalid_samples: %lld\n", static_cast<long long>(s.nav_invalid_steps));
-  std::fprintf(f, "gimbal_lock_warning_samples: %lld\n",
-               static_cast<long long>(s.gimbal_lock_warning_steps));
-  std::fprintf(f, "motor_saturated_samples: %lld\n",
-               static_cast<long long>(s.motor_saturated_steps));
-  std::fprintf(f, "wall_time_s: %.6f\n", info.wall_time);
-  std::fprintf(f, "realtime_factor: %.6g\n", info.wall_time > 0 ? sim / info.wall_time : 0.0);
-  std::fprintf(f, "steps_per_second: %.6g\n",
-               info.wall_time > 0 ? double(info.loop_steps) / info.wall_time : 0.0);
-  if (!info.note.empty())
-    std::fprintf(f, "note: \"%s\"\n", info.note.c_str());
-  std::fclose(f);
+  const bool ok = std::fprintf(f, "%s\n", out.c_str()) >= 0;
+  if (std::fclose(f) != 0 || !ok)
+    throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace fai

@@ -17,10 +17,8 @@ RunStats runBatch(const Scenario& sc, const BatchOptions& opt, SummaryInfo* info
   const int64_t every = std::max<int64_t>(1, std::llround(sc.output_interval * sc.loop_rate));
   const auto start = Clock::now();
   auto last_print = start;
-  info->scenario = sc.name;
+  info->setScenario(sc);
   info->mode = "library";
-  info->duration = sc.duration;
-  info->loop_rate = sc.loop_rate;
   for (int64_t k = 0; k <= n; ++k) {
     if (opt.stop && opt.stop->load()) {
       info->interrupted = true;
