@@ -1057,7 +1057,9 @@ class SummaryWriterTest(TmpDirCase):
         self.assertEqual((s["mode"], s["interrupted"], s["steps"], s["samples"]),
                          ("library", False, 12001, 25))
         self.assertEqual(s["loop_rate_hz"], 100)
-        self.assertEqual(s["earth"], {"R": 6.0e6, "U": 1e-5, "j": 9.7})
+        earth = dict(s["earth"])
+        self.assertEqual(earth.pop("model", "sphere"), "sphere")  # the truth's Earth, if written
+        self.assertEqual(earth, {"R": 6.0e6, "U": 1e-5, "j": 9.7})
         # k auto: the tuning (2.48) H g / R, the same double as the simulator's
         self.assertEqual(s["scheme"], {"g": 9.6, "H": 2.5, "k": 2.5 * 9.6 / 6.0e6})
         self.assertEqual(s["navigation"], {"form": "seed", "pole_cap_deg": 0.2})
