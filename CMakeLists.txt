@@ -135,7 +135,7 @@ if(CATKIN_ENABLE_TESTING)
     test_track_file
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
-  foreach(t test_urdf test_report test_bag_to_track test_node_params test_modes)
+  foreach(t test_urdf test_report test_bag_to_track test_node_params test_modes test_script_inputs)
     if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py)  # catkin would only fail at run time
       message(FATAL_ERROR "test/${t}.py, listed as a Python test, does not exist")
     endif()
@@ -201,6 +201,7 @@ catkin_install_python(PROGRAMS
     scripts/simulate
     scripts/record_run
     scripts/bag_to_track
+    scripts/play_bag
     scripts/report.py
     scripts/make_urdf.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

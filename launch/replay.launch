@@ -4,14 +4,18 @@
   rosbag play publishes the block's recorded inputs (with the simulated clock); the block runs in
   the namespace /replay, so its outputs (e.g. /replay/nav/solution) stand beside the recorded
   ones (/nav/solution) and can be compared; every block computes by step number, so it
-  reproduces the recorded outputs bit for bit. rate: 0 plays as fast as possible.
+  reproduces the recorded outputs bit for bit. rate: 0 plays as fast as possible, any other
+  number > 0 is rosbag play's rate (20, 0.5, 2e1). Relative paths are the caller's (resolved
+  against $PWD: roslaunch runs the nodes in ~/.ros). scripts/play_bag checks the bag first (a
+  missing or unindexed one is reported in one line, with the repair) and ends the launch.
   node: navigation_computer | correction_integrators | pendulum_sensors | gyro_platform
   sample_subscribers: consumers of the block's *_sample topic (e.g. a benchmark's check) that
   the block waits for before it publishes. -->
 <launch>
   <arg name="bag"/>
   <arg name="node" default="navigation_computer"/>
-  <arg name="scenario" default="$(arg bag).scenario.yaml"/>
+  <!-- "": the copy beside the bag, <bag>.scenario.yaml. -->
+  <arg name="scenario" default=""/>
   <arg name="rate" default="0"/>
   <!-- Number of consumers of the replayed block's outputs that acknowledge (tests). -->
   <arg name="consumers" default="0"/>
@@ -28,13 +32,13 @@
                                     'correction_integrators': '/pendulums/angles',
                                     'pendulum_sensors': '/vehicle/truth /platform/state',
                                     'gyro_platform': '/vehicle/truth /integrators/moments'}[node])"/>
-  <!-- As fast as possible: a rate far beyond any reachable one (-r 1e6) rather than rosbag
-       play's immediate mode, which publishes /clock after every message, to every node (rosout
-       too): twice the messages to send. Paced, it publishes /clock at 100 Hz of wall time. -->
-  <arg name="speed" value="$(eval '-r ' + ('1e6' if float(arg('rate')) == 0 else arg('rate')))"/>
+  <!-- The caller's relative paths, made absolute (roslaunch's cwd is the caller's, the nodes'
+       is ~/.ros; $PWD is what the shell says the caller's is). -->
+  <arg name="bag_path" value="$(eval ('' if str(arg('bag')).startswith('/') else optenv('PWD', '.') + '/') + str(arg('bag')))"/>
+  <arg name="scenario_path" value="$(eval bag_path + '.scenario.yaml' if str(arg('scenario')) == '' else ('' if str(arg('scenario')).startswith('/') else optenv('PWD', '.') + '/') + str(arg('scenario')))"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
+  <param name="/free_azimuth_ins/scenario" value="$(arg scenario_path)"/>
   <param name="/free_azimuth_ins/recording" value="$(arg consumers)" type="int"/>
 
   <group ns="replay">
@@ -71,6 +75,9 @@
     </node>
   </group>
 
-  <node pkg="rosbag" type="play" name="player" output="screen"
-        args="$(arg play_args) $(arg speed) $(arg bag) --topics $(arg topics)"/>
+  <!-- rosbag play, once play_bag has checked the bag and the rate (0: as fast as possible, as
+       -r 1e6 rather than rosbag play's immediate mode, which publishes /clock after every
+       message, to every node). Required: a bag it cannot play ends the launch at once. -->
+  <node pkg="free_azimuth_ins" type="play_bag" name="player" output="screen" required="true"
+        args="$(arg bag_path) $(arg rate) $(arg play_args) --topics $(arg topics)"/>
 </launch>

@@ -14,6 +14,10 @@
   <arg name="realtime_factor" default="0"/>
   <arg name="output_dir" default=""/>
   <arg name="bag" default="$(arg output_dir)/run.bag"/>
+  <!-- The caller's relative paths, made absolute against $PWD (the nodes run in ~/.ros). -->
+  <arg name="scenario_path" value="$(eval ('' if str(arg('scenario')).startswith('/') else optenv('PWD', '.') + '/') + str(arg('scenario')))"/>
+  <arg name="output_path" value="$(eval '' if str(arg('output_dir')) == '' else ('' if str(arg('output_dir')).startswith('/') else optenv('PWD', '.') + '/') + str(arg('output_dir')))"/>
+  <arg name="bag_path" value="$(eval ('' if str(arg('bag')).startswith('/') else optenv('PWD', '.') + '/') + str(arg('bag')))"/>
   <!-- A YAML list, e.g. "[/integrators/moments, /nav/solution]": record only these. -->
   <arg name="record_topics" default=""/>
   <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
@@ -21,12 +25,12 @@
   <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="/free_azimuth_ins/scenario" value="$(arg scenario)"/>
+  <param name="/free_azimuth_ins/scenario" value="$(arg scenario_path)"/>
   <param name="/free_azimuth_ins/realtime_factor" value="$(arg realtime_factor)" type="double"/>
   <param name="/free_azimuth_ins/recording" value="$(arg record)"/>
   <rosparam if="$(eval record_topics != '')" param="/free_azimuth_ins/recorded_topics"
             subst_value="true">$(arg record_topics)</rosparam>
-  <param name="/nav_error_monitor/output_dir" value="$(arg output_dir)"/>
+  <param name="/nav_error_monitor/output_dir" value="$(arg output_path)"/>
 
   <node if="$(arg composed)" pkg="free_azimuth_ins" type="composed_suite"
         name="free_azimuth_ins_suite" output="screen" required="$(arg required)"/>
@@ -46,7 +50,7 @@
        no message is lost however fast the run goes; its bags are byte-identical run to run. -->
   <node if="$(arg record)" pkg="free_azimuth_ins" type="record_run" name="recorder"
         output="screen" required="$(arg required)">
-    <param name="bag" value="$(arg bag)"/>
+    <param name="bag" value="$(arg bag_path)"/>
     <rosparam if="$(eval record_topics != '')" param="topics" subst_value="true">$(arg record_topics)</rosparam>
   </node>
 

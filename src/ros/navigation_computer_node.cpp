@@ -1,5 +1,7 @@
 #include "free_azimuth_ins/ros/navigation_computer_node.h"
 
+#include <algorithm>
+
 namespace fai {
 namespace ros_io {
 
@@ -32,7 +34,11 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
   gate(&sample_pub_);
   gate(&fix_pub_);
   finishSetup();
-  publish(nav_.initial());  // t_0: the initial conditions as the computer believes them
+  // t_0: the initial conditions as the computer believes them. A replay waits for none of its
+  // consumers (it does not know them), so t_0 sent now would go out before they connect and be
+  // lost: there it goes with the first moments, which rosbag play sends a second later.
+  if (!exit_when_done_)
+    publish(nav_.initial());
 }
 
 void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
@@ -62,6 +68,12 @@ void NavigationComputerNode::process() {
   const Busy busy(&busy_);
   if (!busy.entered())
     return;  // the running loop takes what has arrived
+  // A replay's t_0 (see the constructor).
+  if (published_ < 0) {
+    if (!moments_q_.has(0))
+      return;
+    publish(nav_.initial());
+  }
   // The moments of step k take the solution from t_k to t_{k+1}.
   for (int64_t k = published_; k < last_step_ && moments_q_.has(k); k = published_) {
     if (known_course_ && !course_q_.has(k))
@@ -80,11 +92,11 @@ std::string NavigationComputerNode::waitingFor() const {
     return "subscribers on " + sample_pub_.topic() + " (nav_error_monitor)";
   if (published_ >= last_step_)
     return "";
-  if (!moments_q_.has(published_))
-    return "step " + std::to_string(published_) + " on " + moments_sub_.getTopic() +
+  const int64_t k = std::max<int64_t>(published_, 0);  // -1: a replay before its first input
+  if (!moments_q_.has(k))
+    return "step " + std::to_string(k) + " on " + moments_sub_.getTopic() +
            publisherNote(moments_sub_);
-  return "step " + std::to_string(published_) + " on " + course_sub_.getTopic() +
-         publisherNote(course_sub_);
+  return "step " + std::to_string(k) + " on " + course_sub_.getTopic() + publisherNote(course_sub_);
 }
 
 }  // namespace ros_io
