@@ -239,6 +239,16 @@ class InstallTest(unittest.TestCase):
         self.assertEqual(self.run_mode("composed"), self.run_mode("library"),
                          "results.csv of the composed suite differs from the library's")
 
+    def test_report_of_a_run(self):
+        """The installed report.py (and the fai_report package beside it) on the library run."""
+        self.run_mode("library")
+        out = os.path.join(self.tmp, "report")
+        r = self.installed("rosrun", PKG, "report.py", os.path.join(self.tmp, "out_library"),
+                           "--output", out)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:])
+        with open(os.path.join(out, "summary.md")) as f:
+            self.assertIn("ship_45N_turns", f.read())
+
     def test_roslaunch_run_equals_library(self):
         self.assertEqual(self.run_mode("roslaunch"), self.run_mode("library"),
                          "results.csv of roslaunch simulate.launch differs from the library's")
