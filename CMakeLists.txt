@@ -94,6 +94,7 @@ add_library(free_azimuth_ins_ros
   src/ros/correction_integrators_node.cpp
   src/ros/navigation_computer_node.cpp
   src/ros/nav_error_monitor_node.cpp
+  src/ros/node_params.cpp
 )
 target_include_directories(free_azimuth_ins_ros PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(free_azimuth_ins_ros PUBLIC free_azimuth_ins_config ${catkin_LIBRARIES})
@@ -106,6 +107,9 @@ foreach(n vehicle_motion gyro_platform pendulum_sensors correction_integrators
 endforeach()
 add_executable(composed_suite src/nodes/composed_main.cpp)
 target_link_libraries(composed_suite free_azimuth_ins_ros)
+# Prints the nodes' parameter tables: config/nodes.yaml is its output.
+add_executable(node_params src/tools/node_params_main.cpp)
+target_link_libraries(node_params free_azimuth_ins_ros)
 
 # ---------------------------------------------------------------------------------------------
 # Benchmarks (print figures; not part of the test run).
@@ -135,7 +139,7 @@ if(CATKIN_ENABLE_TESTING)
     test_track_file
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
-  foreach(t test_urdf test_report test_bag_to_track test_node_params test_modes test_script_inputs)
+  foreach(t test_urdf test_report test_bag_to_track test_modes test_script_inputs)
     if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${t}.py)  # catkin would only fail at run time
       message(FATAL_ERROR "test/${t}.py, listed as a Python test, does not exist")
     endif()
@@ -153,6 +157,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} free_azimuth_ins_config free_azimuth_ins_analysis gtest_main)
     target_include_directories(${t} PRIVATE test)
   endforeach()
+  # The nodes' parameter tables and config/nodes.yaml (links the ROS layer; no roscore).
+  catkin_add_gtest(test_node_param_tables test/test_node_param_tables.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_node_param_tables free_azimuth_ins_ros gtest_main)
 endif()
 
 # --- visualisation (issue 4) ---
@@ -168,7 +176,7 @@ target_link_libraries(platform_visualizer free_azimuth_ins_ros ${urdfdom_LIBRARI
   ${catkin_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t robot_description_errors view_tf rviz_screenshot)
+  foreach(t robot_description_errors view_tf rviz_screenshot node_params)
     add_rostest(test/rostest/${t}.test DEPENDENCIES platform_visualizer)
   endforeach()
 endif()

@@ -1,61 +1,79 @@
 # Every private parameter of the package's nodes: default, unit, accepted range, meaning.
-# A reference, like config/scenarios/REFERENCE.yaml for scenarios: the nodes have these
-# defaults built in, and each node validates its parameters in one place at start-up (a bad
-# value stops it naming the parameter, the value and the range; an unknown private parameter
-# is reported with the known ones). Set them in a launch file (<param name="..."/> inside the
-# <node>) or on the command line (_name:=value). "auto" marks a default derived at start-up.
-# test/test_node_params.py checks that this file and the sources list the same parameters.
+# GENERATED from the nodes' parameter tables (src/ros/node_params.cpp), which the nodes
+# load and validate at start-up; do not edit, regenerate:
+#   rosrun free_azimuth_ins node_params > config/nodes.yaml
+# (the test test_node_param_tables fails while this file differs). Each node prints its
+# own with `rosrun free_azimuth_ins <node> --print-params`.
+#
+# A bad value stops the node naming the parameter, the value and the range; an unknown
+# private parameter is reported with the known ones. Each node writes the values it uses
+# back to the parameter server: `rosparam get /<node>/<name>` shows them while it runs.
+# Set them in a launch file (<param name="..."/> inside the <node>) or on the command
+# line (_name:=value). "auto" marks a default derived at start-up.
 #
 # Shared: the scenario file is the global /free_azimuth_ins/scenario; /free_azimuth_ins/
 # recording (true, false or a number of acknowledging consumers), /free_azimuth_ins/
 # recorded_topics (a list) and /free_azimuth_ins/realtime_factor are set by simulate.launch.
+# /free_azimuth_ins/defaults_written/<node> holds the defaults each node wrote back: a later
+# start that finds a parameter still at that value takes it as not set, so one run's
+# derived defaults (a recorded run's subscriber counts) are not the next run's settings.
 
 common:                      # every node of the loop (vehicle_motion ... nav_error_monitor)
-  stall_timeout: 5.0         # s of wall time, [0.1, 3600]: no progress this long is reported
-                             #   (on /diagnostics and the log); a replay then stops with it
+  stall_timeout: 5.0         # s of wall time, [0.1, 3600]: no progress this long is reported (on
+                             #   /diagnostics and the log); a replay then stops with it
   startup_timeout: 60.0      # s, [0.1, 3600]: the same before the first step
   exit_when_done: false      # leave once the last step is done (replay.launch sets it)
-  immediate_delivery: true   # run data callbacks where the message arrives (the lockstep's
-                             #   speed; false: through roscpp's callback queue)
-  queue_size: 100000         # messages, [10, 1e7]: subscriber queue of the loop's inputs
+  immediate_delivery: true   # run data callbacks where the message arrives (the lockstep's speed;
+                             #   false: through roscpp's callback queue)
+  queue_size: 100000         # messages, [10, 1e7]: subscriber and publisher queues of the loop's
+                             #   steps (vehicle_motion's are its window + 16)
 
 vehicle_motion:
-  window: 200                # steps, [1, 1e5]: how far the truth may run ahead of the plant
+  window: 200                # steps, [1, 100000]: how far the truth may run ahead of the plant
   recorder_window: 2000      # steps, [1, 1e6]: how far ahead of the slowest recorder's
                              #   acknowledgement (recorded runs: bounds memory, loses nothing)
-  clock_period: auto         # s of simulated time, [1e-6, 1e6]: between /clock messages
-                             #   (auto: 1 s, or the loop step if longer)
+  clock_period: auto         # s of simulated time, [1e-6, 1e6]: between /clock messages (auto: 1 s
+                             #   as fast as possible; paced, 20 ms of wall time, within [loop step,
+                             #   1 s])
   pace_on_platform: true     # pace on the plant's progress (platform/progress)
   pace_on_monitor: true      # pace on the monitor's errors
   truth_subscribers: auto    # [0, 100]: subscribers vehicle/truth waits for (auto: the suite's)
-  sample_subscribers: auto   # [0, 100]: the same for vehicle/truth_sample
+  sample_subscribers: auto   # [0, 100]: subscribers vehicle/truth_sample waits for (auto: the
+                             #   suite's)
   earth_frame: earth         # frame of the truth's Earth-fixed vectors (REP 105: ECEF)
   fix_frame: base_link       # frame_id of vehicle/fix
 
 gyro_platform:
-  progress_every: 50         # steps, [1, 1e5]: between platform/progress messages
-  joint_state_interval: auto # s, > loop step: between joint_states (auto: output_interval)
+  progress_every: 50         # steps, [1, 100000]: between platform/progress messages
+  joint_state_interval: auto # s, [loop step, 1e6]: between joint_states (auto: the scenario's
+                             #   output_interval)
   joint_prefix: ""           # prefix of the joint names (a URDF from make_urdf.py --prefix)
   platform_frame: platform   # frame_id of platform/state
-  state_subscribers: auto    # [0, 100]: subscribers platform/state waits for
-  sample_subscribers: auto   # [0, 100]: the same for platform/state_sample
+  state_subscribers: auto    # [0, 100]: subscribers platform/state waits for (auto: the suite's)
+  sample_subscribers: auto   # [0, 100]: subscribers platform/state_sample waits for (auto: the
+                             #   suite's)
 
 pendulum_sensors:
-  joint_state_interval: auto # s: as for gyro_platform
-  joint_prefix: ""
+  joint_state_interval: auto # s, [loop step, 1e6]: between joint_states (auto: the scenario's
+                             #   output_interval)
+  joint_prefix: ""           # prefix of the joint names (as gyro_platform's)
   platform_frame: platform   # frame_id of pendulums/angles
-  angles_subscribers: auto   # [0, 100]
-  sample_subscribers: auto   # [0, 100]
+  angles_subscribers: auto   # [0, 100]: subscribers pendulums/angles waits for (auto: the suite's)
+  sample_subscribers: auto   # [0, 100]: subscribers pendulums/angles_sample waits for (auto: the
+                             #   suite's)
 
 correction_integrators:
-  moments_subscribers: auto  # [0, 100]: subscribers integrators/moments waits for
-  sample_subscribers: auto   # [0, 100]
+  moments_subscribers: auto  # [0, 100]: subscribers integrators/moments waits for (auto: the
+                             #   suite's)
+  sample_subscribers: auto   # [0, 100]: subscribers integrators/moments_sample waits for (auto:
+                             #   the suite's)
 
 navigation_computer:
   earth_frame: earth         # frame of the solution's Earth-fixed vectors
   fix_frame: base_link       # frame_id of nav/fix
-  solution_subscribers: auto # [0, 100]
-  sample_subscribers: auto   # [0, 100]
+  solution_subscribers: auto # [0, 100]: subscribers nav/solution waits for (auto: the suite's)
+  sample_subscribers: auto   # [0, 100]: subscribers nav/solution_sample waits for (auto: the
+                             #   suite's)
 
 nav_error_monitor:
   output_dir: ""             # where results.csv and summary.yaml go ("": nowhere)
@@ -65,26 +83,28 @@ nav_error_monitor:
                              #   viewers get it (view.launch: 1)
 
 platform_visualizer:         # not part of the loop: it has none of the common parameters
-  interval: 0.1              # s of simulated time, >= loop step: the picture grid
-  max_rate: 30.0             # pictures per s of wall time, [0, 1000] (0: every grid step)
-  globe_rate: 5.0            # globe updates per s of wall time, [0.01, 1000]
+  interval: 0.1              # s of simulated time, [loop step, 1e6]: the picture grid
+  max_rate: 30.0             # pictures per s of wall time, [0, 1000]: at most (0: every grid step)
+  globe_rate: 5.0            # per s of wall time, [0.01, 1000]: globe updates
   track_interval: 10.0       # s of simulated time, [0, 1e7]: between track points
   max_track_points: 5000     # [2, 1e7]: per track (the oldest go)
-  globe_scale: 1.0e-6        # (0, 1]: globe units (rviz metres) per metre
-  globe_marker_size: 0.002   # globe units: line widths, dots, text
-  arrow_length: 0.40         # m, [0.01, 100]: the verticals' arrows in the close-up
-  apparent_vertical_gain: 1.0  # [1, 1e4]: exaggeration of the pendulums' angles (display only)
-  housing_angle_gain: 1.0    # [1, 1e4]: exaggeration of the housings' precession in the
+  globe_scale: 1.0e-6        # [1e-12, 1]: globe units (rviz metres) per metre
+  globe_marker_size: 0.002   # globe units, [1e-9, 1e6]: line widths, dots, text
+  arrow_length: 0.4          # m, [0.01, 100]: the verticals' arrows in the close-up
+  apparent_vertical_gain: 1.0 # [1, 10000]: exaggeration of the pendulums' angles (display only)
+  stale_timeout: 2.0         # s of wall time, [0.1, 3600]: without a new step, say what is missing
+  labels: true               # the numbers of the seed's Fig. 3 (1-14, platform) on the bodies
+  housing_angle_gain: 1.0    # [1, 10000]: exaggeration of the housings' precession in the
                              #   JointState it publishes, so in the tf tree (display only;
                              #   view.launch: 20); the close-up's text gives the true angles
-  labels: true               # the numbers of the seed's Fig. 3 (1-14, platform) on the bodies
-  stale_timeout: 2.0         # s of wall time, [0.1, 3600]: without a new step, say what is missing
-  queue_size: 5              # [1, 1000]: subscriber queues (small: a slow viewer drops steps)
+  queue_size: 5              # messages, [1, 1000]: subscriber queues (small: a slow viewer drops
+                             #   steps)
   joint_prefix: ""           # as the suite's; also prefixes base_frame and platform_frame
   earth_frame: earth         # REP 105 ECEF
-  base_frame: base_link      # the vehicle body: the URDF's root link
+  base_frame: auto           # the vehicle body: the URDF's root link (auto:
+                             #   <joint_prefix>base_link)
   enu_frame: enu             # the local level at the true position (East-North-Up, REP 103)
-  platform_frame: platform   # the URDF's platform link
-  platform_nav_frame: platform_nav  # the platform as the navigation computer believes it
+  platform_frame: auto       # the URDF's platform link (auto: <joint_prefix>platform)
+  platform_nav_frame: platform_nav # the platform as the navigation computer believes it
   globe_frame: globe         # the scaled globe (its own tree)
-  globe_vehicle_frame: globe_vehicle  # the vehicle on the globe
+  globe_vehicle_frame: globe_vehicle # the vehicle on the globe

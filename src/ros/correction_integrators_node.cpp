@@ -1,5 +1,7 @@
 #include "free_azimuth_ins/ros/correction_integrators_node.h"
 
+#include "free_azimuth_ins/ros/node_params.h"
+
 namespace fai {
 namespace ros_io {
 
@@ -8,12 +10,13 @@ CorrectionIntegratorsNode::CorrectionIntegratorsNode(const ros::NodeHandle& nh,
     : SuiteNode(nh, pnh, "correction_integrators"),
       integrators_(makeCorrectionIntegrators(setup_)),
       angles_q_(topics::kPendulums, every_step_) {
-  // gyro_platform and navigation_computer.
-  const int moment_subs =
-      params_.integer("moments_subscribers", links(2, topics::kMoments), 0, 100);
-  const int sample_subs =
-      params_.integer("sample_subscribers", links(1, topics::kMomentsSample), 0, 100);
-  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  params_.load(correctionIntegratorsParams(),
+               {// gyro_platform and navigation_computer.
+                {"moments_subscribers", links(2, topics::kMoments)},
+                {"sample_subscribers", links(1, topics::kMomentsSample)}});
+  const int moment_subs = params_.integer("moments_subscribers");
+  const int sample_subs = params_.integer("sample_subscribers");
+  const int queue = queue_size_;
   moments_pub_ = GatedPublisher<msg::CorrectionMoments>(
       nh_.advertise<msg::CorrectionMoments>(topics::kMoments, outQueue(queue)), moment_subs);
   sample_pub_ = GatedPublisher<msg::CorrectionMoments>(

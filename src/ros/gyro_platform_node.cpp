@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "free_azimuth_ins/ros/joint_states.h"
+#include "free_azimuth_ins/ros/node_params.h"
 
 namespace fai {
 namespace ros_io {
@@ -13,17 +14,19 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
       truth_q_(topics::kTruth, every_step_),
       moments_q_(topics::kMoments, every_step_) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
-  progress_every_ = params_.integer("progress_every", 50, 1, 100000);
-  const double joint_interval =
-      params_.number("joint_state_interval", scenario_.output_interval, setup_.h * 0.999, 1e6);
-  joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
-  prefix_ = params_.text("joint_prefix", "");
-  platform_frame_ = params_.text("platform_frame", "platform");
-  const int state_subs =
-      params_.integer("state_subscribers", links(known_course ? 2 : 1, topics::kPlatform), 0, 100);
-  const int sample_subs =
-      params_.integer("sample_subscribers", links(1, topics::kPlatformSample), 0, 100);
-  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  params_.load(gyroPlatformParams(),
+               {{"joint_state_interval", scenario_.output_interval},
+                {"state_subscribers", links(known_course ? 2 : 1, topics::kPlatform)},
+                {"sample_subscribers", links(1, topics::kPlatformSample)}},
+               setup_.h);
+  progress_every_ = params_.integer("progress_every");
+  joint_stride_ =
+      std::max<int64_t>(1, std::llround(params_.number("joint_state_interval") / setup_.h));
+  prefix_ = params_.text("joint_prefix");
+  platform_frame_ = params_.text("platform_frame");
+  const int state_subs = params_.integer("state_subscribers");
+  const int sample_subs = params_.integer("sample_subscribers");
+  const int queue = queue_size_;
   state_pub_ = GatedPublisher<msg::PlatformState>(
       nh_.advertise<msg::PlatformState>(topics::kPlatform, outQueue(queue)), state_subs);
   sample_pub_ = GatedPublisher<msg::PlatformState>(

@@ -4,6 +4,8 @@
 
 #include <ros/time.h>
 
+#include "free_azimuth_ins/math/units.h"
+
 namespace fai {
 namespace ros_io {
 
@@ -299,6 +301,21 @@ bool fromMsg(const msg::PlatformCourse& m, PlatformCourse* out, std::string* bad
   out->h = r.num(m.h, "h");
   out->azimuth = r.poly<1>(m.azimuth, "azimuth");
   return r.ok;
+}
+
+boost::shared_ptr<sensor_msgs::NavSatFix> makeNavSatFix(const ros::Time& stamp,
+                                                        const std::string& frame_id, double lat,
+                                                        double lon, bool valid) {
+  const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
+  fix->header.stamp = stamp;
+  fix->header.frame_id = frame_id;
+  fix->status.status =
+      valid ? sensor_msgs::NavSatStatus::STATUS_FIX : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  fix->latitude = lat * kRadToDeg;
+  fix->longitude = lon * kRadToDeg;
+  fix->altitude = 0.0;  // on the sphere S
+  fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+  return fix;
 }
 
 void toMsg(const NavigationErrors& in, msg::NavigationErrors* m) {

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "free_azimuth_ins/ros/node_params.h"
+
 namespace fai {
 namespace ros_io {
 
@@ -15,15 +17,16 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
       course_truth_q_(topics::kTruth, every_step_),
       course_platform_q_(topics::kPlatform, every_step_),
       monitor_(makeNavErrorMonitor(setup_)) {
-  output_dir_ = params_.text("output_dir", "");
+  params_.load(navErrorMonitorParams());
+  output_dir_ = params_.text("output_dir");
   // Between output samples the monitor legitimately waits output_interval of simulated time.
   input_gap_ = realtime_factor_ > 0 ? scenario_.output_interval / realtime_factor_ : 0.0;
-  progress_interval_ = params_.number("progress_interval", 5.0, 0.0, 1e6);
-  exit_on_stall_ = params_.boolean("exit_on_stall", true);
+  progress_interval_ = params_.number("progress_interval");
+  exit_on_stall_ = params_.boolean("exit_on_stall");
   // Wall seconds to stay up after the last step, so that viewers that do not acknowledge
   // (platform_visualizer) still get the last messages before the run's process exits.
-  linger_ = params_.number("linger", 0.0, 0.0, 60.0);
-  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  linger_ = params_.number("linger");
+  const int queue = queue_size_;
   // vehicle_motion paces on these.
   errors_pub_ = GatedPublisher<msg::NavigationErrors>(
       nh_.advertise<msg::NavigationErrors>(topics::kErrors, outQueue(100)),
@@ -55,14 +58,7 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
     std::filesystem::remove(output_dir_ + "/summary.yaml");  // a stale one is not this run's
     csv_.reset(new ResultsCsv(output_dir_ + "/results.csv"));
   }
-  if (recorder_ > 0)
-    consumer_sub_ = nh_.subscribe<msg::LoopProgress>(
-        topics::kConsumerProgress, 100, [this](const msg::LoopProgress::ConstPtr& m) {
-          const std::lock_guard<std::recursive_mutex> lock(mutex_);
-          int64_t& d = consumer_done_[m->node];
-          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
-          maybeShutdown();
-        });
+  consumer_acks_.start(nh_, recorder_, &mutex_, [this] { maybeShutdown(); });
   watch_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), &NavErrorMonitorNode::onWatch, this);
   finishSetup();
   start_wall_ = last_print_ = ros::WallTime::now();
@@ -163,10 +159,7 @@ void NavErrorMonitorNode::finish(bool interrupted, const std::string& note) {
 void NavErrorMonitorNode::maybeShutdown() {
   if (!finished_ || shutdown_requested_)
     return;
-  int64_t done = last_step_;
-  for (const auto& kv : consumer_done_)
-    done = std::min(done, kv.second);
-  const bool all = static_cast<int>(consumer_done_.size()) >= recorder_ && done >= last_step_;
+  const bool all = consumer_acks_.done() >= last_step_;
   const double since = (ros::WallTime::now() - finished_wall_).toSec();
   if (all && since < linger_)
     return;  // the watch timer calls again

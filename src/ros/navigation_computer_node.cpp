@@ -1,5 +1,7 @@
 #include "free_azimuth_ins/ros/navigation_computer_node.h"
 
+#include "free_azimuth_ins/ros/node_params.h"
+
 #include <algorithm>
 
 namespace fai {
@@ -12,12 +14,13 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
       known_course_(setup_.navigation.form == NavForm::kKnownCourse),
       moments_q_(topics::kMoments, every_step_),
       course_q_(topics::kCourse, every_step_) {
-  earth_frame_ = params_.text("earth_frame", "earth");
-  fix_frame_ = params_.text("fix_frame", "base_link");
-  const int solution_subs = params_.integer("solution_subscribers", links(0, topics::kNav), 0, 100);
-  const int sample_subs =
-      params_.integer("sample_subscribers", links(1, topics::kNavSample), 0, 100);
-  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  params_.load(navigationComputerParams(), {{"solution_subscribers", links(0, topics::kNav)},
+                                            {"sample_subscribers", links(1, topics::kNavSample)}});
+  earth_frame_ = params_.text("earth_frame");
+  fix_frame_ = params_.text("fix_frame");
+  const int solution_subs = params_.integer("solution_subscribers");
+  const int sample_subs = params_.integer("sample_subscribers");
+  const int queue = queue_size_;
   solution_pub_ = GatedPublisher<msg::NavigationSolution>(
       nh_.advertise<msg::NavigationSolution>(topics::kNav, outQueue(queue)), solution_subs);
   sample_pub_ = GatedPublisher<msg::NavigationSolution>(
@@ -48,16 +51,7 @@ void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
   solution_pub_.publish(m);
   if (isSample(s.step)) {
     sample_pub_.publish(m);
-    const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
-    fix->header.stamp = m->header.stamp;
-    fix->header.frame_id = fix_frame_;
-    fix->status.status =
-        s.valid ? sensor_msgs::NavSatStatus::STATUS_FIX : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
-    fix->latitude = s.lat * kRadToDeg;
-    fix->longitude = s.lon * kRadToDeg;
-    fix->altitude = 0.0;
-    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
-    fix_pub_.publish(fix);
+    fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, s.lat, s.lon, s.valid));
   }
   published_ = s.step;
   if (s.step > 0)

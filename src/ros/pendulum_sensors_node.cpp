@@ -1,6 +1,7 @@
 #include "free_azimuth_ins/ros/pendulum_sensors_node.h"
 
 #include "free_azimuth_ins/ros/joint_states.h"
+#include "free_azimuth_ins/ros/node_params.h"
 
 namespace fai {
 namespace ros_io {
@@ -10,16 +11,18 @@ PendulumSensorsNode::PendulumSensorsNode(const ros::NodeHandle& nh, const ros::N
       pendulums_(makePendulumSensors(setup_)),
       truth_q_(topics::kTruth, every_step_),
       platform_q_(topics::kPlatform, every_step_) {
-  const double joint_interval =
-      params_.number("joint_state_interval", scenario_.output_interval, setup_.h * 0.999, 1e6);
-  joint_stride_ = std::max<int64_t>(1, std::llround(joint_interval / setup_.h));
-  prefix_ = params_.text("joint_prefix", "");
-  platform_frame_ = params_.text("platform_frame", "platform");
-  const int angle_subs =
-      params_.integer("angles_subscribers", links(1, topics::kPendulums), 0, 100);
-  const int sample_subs =
-      params_.integer("sample_subscribers", links(1, topics::kPendulumsSample), 0, 100);
-  const int queue = params_.integer("queue_size", 100000, 10, 10000000);
+  params_.load(pendulumSensorsParams(),
+               {{"joint_state_interval", scenario_.output_interval},
+                {"angles_subscribers", links(1, topics::kPendulums)},
+                {"sample_subscribers", links(1, topics::kPendulumsSample)}},
+               setup_.h);
+  joint_stride_ =
+      std::max<int64_t>(1, std::llround(params_.number("joint_state_interval") / setup_.h));
+  prefix_ = params_.text("joint_prefix");
+  platform_frame_ = params_.text("platform_frame");
+  const int angle_subs = params_.integer("angles_subscribers");
+  const int sample_subs = params_.integer("sample_subscribers");
+  const int queue = queue_size_;
   angles_pub_ = GatedPublisher<msg::PendulumAngles>(
       nh_.advertise<msg::PendulumAngles>(topics::kPendulums, outQueue(queue)), angle_subs);
   sample_pub_ = GatedPublisher<msg::PendulumAngles>(

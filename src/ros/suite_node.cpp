@@ -1,8 +1,11 @@
 #include "free_azimuth_ins/ros/suite_node.h"
 
+#include <limits>
+
 #include <ros/callback_queue.h>
 
 #include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/ros/node_params.h"
 
 namespace fai {
 namespace ros_io {
@@ -72,6 +75,32 @@ void ChainedCallbackQueue::drain() {
   }
 }
 
+void ConsumerAcks::start(ros::NodeHandle& nh, int expected, std::recursive_mutex* mutex,
+                         std::function<void()> then) {
+  expected_ = expected;
+  if (expected_ <= 0)
+    return;
+  sub_ = nh.subscribe<msg::LoopProgress>(
+      topics::kConsumerProgress, 100,
+      [this, mutex, then](const msg::LoopProgress::ConstPtr& m) {
+        const std::lock_guard<std::recursive_mutex> lock(*mutex);
+        int64_t& d = acked_.emplace(m->node, -1).first->second;
+        d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
+        if (then)
+          then();
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+}
+
+int64_t ConsumerAcks::done() const {
+  if (static_cast<int>(acked_.size()) < expected_)
+    return -1;  // not all heard from
+  int64_t m = std::numeric_limits<int64_t>::max();
+  for (const auto& kv : acked_)
+    m = std::min(m, kv.second);
+  return m;
+}
+
 SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name), params_(pnh) {
   const std::string path = RosParams::requiredGlobalText(topics::kScenarioParam);
@@ -82,9 +111,11 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   samples_ = StepSequence{
       std::max<int64_t>(1, std::llround(scenario_.output_interval * scenario_.loop_rate)),
       last_step_, 0};
-  stall_timeout_ = params_.number("stall_timeout", 5.0, 0.1, 3600.0);
-  startup_timeout_ = params_.number("startup_timeout", 60.0, 0.1, 3600.0);
-  exit_when_done_ = params_.boolean("exit_when_done", false);
+  params_.load(commonParams());
+  stall_timeout_ = params_.number("stall_timeout");
+  startup_timeout_ = params_.number("startup_timeout");
+  exit_when_done_ = params_.boolean("exit_when_done");
+  queue_size_ = params_.integer("queue_size");
   ros::param::get(topics::kRealtimeParam, realtime_factor_);
   requireRange(topics::kRealtimeParam, realtime_factor_, 0.0, 1e9);
   input_gap_ = realtime_factor_ > 0 ? setup_.h / realtime_factor_ : 0.0;
@@ -107,7 +138,7 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   // The loop's data callbacks run at once where the message arrives (see lockstep.h): in the
   // composed process the publisher's call, in a separate one roscpp's network thread.
   static ImmediateCallbackQueue immediate;
-  if (params_.boolean("immediate_delivery", true)) {
+  if (params_.boolean("immediate_delivery")) {
     if (!composed_)
       data_queue_ = &immediate;
     else if (ChainedCallbackQueue::instance())
@@ -119,13 +150,8 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
 
 void SuiteNode::finishSetup() {
   params_.finish();
-  if (exit_when_done_ && recorder_ > 0)
-    consumer_acks_ = nh_.subscribe<msg::LoopProgress>(
-        topics::kConsumerProgress, 100, [this](const msg::LoopProgress::ConstPtr& m) {
-          const std::lock_guard<std::recursive_mutex> lock(mutex_);
-          int64_t& d = acked_[m->node];
-          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
-        });
+  if (exit_when_done_ && !consumer_acks_.listening())
+    consumer_acks_.start(nh_, recorder_, &mutex_);
   health_timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &SuiteNode::onHealthTimer, this);
   if (!gates_.empty())
     gate_timer_ = nh_.createWallTimer(ros::WallDuration(0.005), &SuiteNode::onGateTimer, this);
@@ -200,12 +226,8 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
     // messages to go out): leaving at once would drop what roscpp still holds for them.
     if (done_since_.isZero())
       done_since_ = ros::WallTime::now();
-    int64_t acked = last_step_;
-    for (const auto& kv : acked_)
-      acked = std::min(acked, kv.second);
-    const bool all = static_cast<int>(acked_.size()) >= recorder_ && acked >= last_step_;
     if ((recorder_ == 0 && (ros::WallTime::now() - done_since_).toSec() > 0.5) ||
-        (recorder_ > 0 && all)) {
+        (recorder_ > 0 && consumer_acks_.done() >= last_step_)) {
       ROS_INFO("%s: done", name_.c_str());
       ros::requestShutdown();
     }

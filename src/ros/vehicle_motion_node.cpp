@@ -3,28 +3,34 @@
 #include <algorithm>
 #include <cmath>
 
+#include "free_azimuth_ins/ros/node_params.h"
+
 namespace fai {
 namespace ros_io {
 
 VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(makeVehicleMotion(setup_)) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
-  window_ = params_.integer("window", 200, 1, 100000);
-  recorder_window_ = params_.integer("recorder_window", 2000, 1, 1000000);
-  // /clock costs roscpp tens of microseconds a message (it wakes its timer threads): by default
-  // 1 s of simulated time when running flat out, about every 20 ms of wall time when paced.
-  const double auto_clock =
-      realtime_factor_ > 0 ? std::clamp(0.02 * realtime_factor_, setup_.h, 1.0) : 1.0;
-  clock_period_ = params_.number("clock_period", auto_clock, 1e-6, 1e6);
-  pace_plant_ = params_.boolean("pace_on_platform", true);
-  pace_monitor_ = params_.boolean("pace_on_monitor", true);
-  // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
-  const int truth_subs =
-      params_.integer("truth_subscribers", links(known_course ? 3 : 2, topics::kTruth), 0, 100);
-  const int sample_subs = params_.integer(
-      "sample_subscribers", links(pace_monitor_ ? 1 : 0, topics::kTruthSample), 0, 100);
-  earth_frame_ = params_.text("earth_frame", "earth");
-  fix_frame_ = params_.text("fix_frame", "base_link");
+  params_.load(vehicleMotionParams(),
+               {// /clock costs roscpp tens of microseconds a message (it wakes its timer threads):
+                // by default 1 s of simulated time when running flat out, about every 20 ms of wall
+                // time when paced.
+                {"clock_period",
+                 realtime_factor_ > 0 ? std::clamp(0.02 * realtime_factor_, setup_.h, 1.0) : 1.0},
+                // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
+                {"truth_subscribers", links(known_course ? 3 : 2, topics::kTruth)},
+                {"sample_subscribers", [this] {
+                   return links(params_.boolean("pace_on_monitor") ? 1 : 0, topics::kTruthSample);
+                 }}});
+  window_ = params_.integer("window");
+  recorder_window_ = params_.integer("recorder_window");
+  clock_period_ = params_.number("clock_period");
+  pace_plant_ = params_.boolean("pace_on_platform");
+  pace_monitor_ = params_.boolean("pace_on_monitor");
+  const int truth_subs = params_.integer("truth_subscribers");
+  const int sample_subs = params_.integer("sample_subscribers");
+  earth_frame_ = params_.text("earth_frame");
+  fix_frame_ = params_.text("fix_frame");
   const int queue = static_cast<int>(window_ + 16);
   truth_pub_ = GatedPublisher<msg::VehicleTruth>(
       nh_.advertise<msg::VehicleTruth>(topics::kTruth, outQueue(queue)), truth_subs);
@@ -50,15 +56,7 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
         pump();
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  if (recorder_ > 0)
-    consumer_sub_ = nh_.subscribe<msg::LoopProgress>(
-        topics::kConsumerProgress, 100,
-        [this](const msg::LoopProgress::ConstPtr& m) {
-          int64_t& d = consumer_done_[m->node];
-          d = std::max<int64_t>(d, static_cast<int64_t>(m->step));
-          pump();
-        },
-        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  consumer_acks_.start(nh_, recorder_, &mutex_, [this] { pump(); });
   pump_timer_ =
       nh_.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { pump(); });
   gate(&sample_pub_);
@@ -87,7 +85,7 @@ void VehicleMotionNode::pump() {
   // Recorders too: what they have not taken waits in unbounded queues (never dropped), so
   // without this a slow recorder would grow them without end on a long run.
   if (recorder_ > 0)
-    limit = std::min(limit, consumersDone() + recorder_window_);
+    limit = std::min(limit, consumer_acks_.done() + recorder_window_);
   while (next_ <= limit) {
     if (realtime_factor_ > 0.0) {
       const double due = vehicle_.time(next_) / realtime_factor_;
@@ -113,27 +111,10 @@ void VehicleMotionNode::publishStep(int64_t k) {
   truth_pub_.publish(m);
   if (isSample(k)) {
     sample_pub_.publish(m);
-    const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
-    fix->header.stamp = m->header.stamp;
-    fix->header.frame_id = fix_frame_;
-    fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
     const GeoPosition g = latLonFromUp(ts.state.n_E);
-    fix->latitude = g.lat * kRadToDeg;
-    fix->longitude = g.lon * kRadToDeg;
-    fix->altitude = 0.0;  // on the sphere S
-    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
-    fix_pub_.publish(fix);
+    fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, g.lat, g.lon, true));
   }
   progressed(k);
-}
-
-int64_t VehicleMotionNode::consumersDone() const {
-  if (static_cast<int>(consumer_done_.size()) < recorder_)
-    return -1;  // not all heard from
-  int64_t m = last_step_;
-  for (const auto& kv : consumer_done_)
-    m = std::min(m, kv.second);
-  return m;
 }
 
 std::string VehicleMotionNode::waitingFor() const {
@@ -148,10 +129,10 @@ std::string VehicleMotionNode::waitingFor() const {
   if (pace_plant_ && next_ > plant_done_ + window_)
     return "gyro_platform's progress past step " + std::to_string(plant_done_) + " on " +
            progress_sub_.getTopic() + publisherNote(progress_sub_);
-  if (recorder_ > 0 && next_ > consumersDone() + recorder_window_)
+  if (recorder_ > 0 && next_ > consumer_acks_.done() + recorder_window_)
     return std::to_string(recorder_) + " recorder(s) acknowledging past step " +
-           std::to_string(consumersDone()) + " on " + consumer_sub_.getTopic() +
-           publisherNote(consumer_sub_);
+           std::to_string(consumer_acks_.done()) + " on " + consumer_acks_.subscriber().getTopic() +
+           publisherNote(consumer_acks_.subscriber());
   if (pace_monitor_ && next_ > monitor_done_ + monitor_window_)
     return "nav_error_monitor's errors past step " + std::to_string(monitor_done_) + " on " +
            errors_sub_.getTopic() + publisherNote(errors_sub_);

@@ -13,6 +13,7 @@
 #include <free_azimuth_ins/PlatformCourse.h>
 #include <free_azimuth_ins/PlatformState.h>
 #include <free_azimuth_ins/VehicleTruth.h>
+#include <sensor_msgs/NavSatFix.h>
 
 #include "free_azimuth_ins/scheme/signals.h"
 
@@ -38,6 +39,12 @@ bool fromMsg(const msg::PendulumAngles& in, PendulumAngles* out, std::string* ba
 bool fromMsg(const msg::CorrectionMoments& in, CorrectionMoments* out, std::string* bad);
 bool fromMsg(const msg::NavigationSolution& in, NavigationSolution* out, std::string* bad);
 bool fromMsg(const msg::PlatformCourse& in, PlatformCourse* out, std::string* bad);
+
+// A position on the sphere S as sensor_msgs/NavSatFix (degrees, altitude 0; status FIX, or
+// NO_FIX when `valid` is false), by pointer to publish without a copy. lat, lon in rad.
+boost::shared_ptr<sensor_msgs::NavSatFix> makeNavSatFix(const ros::Time& stamp,
+                                                        const std::string& frame_id, double lat,
+                                                        double lon, bool valid);
 
 NavForm navFormFromName(const std::string& s, bool* ok);
 NavStatus navStatusFromName(const std::string& s, bool* ok);

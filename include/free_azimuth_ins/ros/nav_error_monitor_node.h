@@ -38,8 +38,6 @@ class NavErrorMonitorNode : public SuiteNode {
   StepQueue<VehicleTruth> course_truth_q_;
   StepQueue<PlatformState> course_platform_q_;
   std::vector<ros::Subscriber> subs_;
-  ros::Subscriber consumer_sub_;
-  std::map<std::string, int64_t> consumer_done_;
   bool shutdown_requested_ = false;
   bool course_busy_ = false;
   ros::WallTime finished_wall_;

@@ -50,6 +50,27 @@ constexpr const char* kComposedParam = "/free_azimuth_ins/composed";  // set by 
 constexpr const char* kConsumerProgress = "/free_azimuth_ins/consumer_progress";
 }  // namespace topics
 
+// The steps external consumers (recorders, tests) have acknowledged on
+// /free_azimuth_ins/consumer_progress, each under its node name: the vehicle paces on them, the
+// monitor and replayed blocks wait for them before leaving (leaving earlier would drop what
+// roscpp still holds for the consumers).
+class ConsumerAcks {
+ public:
+  // Listens when `expected` > 0; `then` runs after each acknowledgement, under `mutex`.
+  void start(ros::NodeHandle& nh, int expected, std::recursive_mutex* mutex,
+             std::function<void()> then = {});
+  // The last step every expected consumer has acknowledged: -1 until all have been heard from,
+  // the largest int64 when none is expected.
+  int64_t done() const;
+  const ros::Subscriber& subscriber() const { return sub_; }
+  bool listening() const { return static_cast<bool>(sub_); }
+
+ private:
+  ros::Subscriber sub_;
+  std::map<std::string, int64_t> acked_;
+  int expected_ = 0;
+};
+
 class SuiteNode {
  public:
   // Loads the scenario and the common parameters; throws ConfigError on bad input.
@@ -63,7 +84,8 @@ class SuiteNode {
   virtual bool done() const = 0;
 
  protected:
-  // Called after the subclass read its own parameters: reports unknown ones, starts timers.
+  // Called after the subclass loaded its own parameters (params_.load, its table in
+  // node_params.h): reports unknown ones, writes the effective values back, starts timers.
   void finishSetup();
   // Registers a gated publisher: held messages go out as soon as its subscribers connect
   // (checked every few milliseconds until every gate of the node is open).
@@ -119,6 +141,7 @@ class SuiteNode {
   RosParams params_;
   double stall_timeout_ = 5.0;     // s of wall time without progress while waiting
   double startup_timeout_ = 60.0;  // the same before the first message (nodes coming up)
+  int queue_size_ = 100000;        // subscriber and publisher queues of the loop's steps
   double realtime_factor_ = 0.0;   // suite-wide pacing (0: as fast as possible)
   double input_gap_ = 0.0;         // wall time between this node's inputs when paced
   int recorder_ = 0;  // external consumers (recorders): each one more subscriber on every topic
@@ -144,6 +167,9 @@ class SuiteNode {
   }
   std::set<std::string> recorded_;
   bool exit_when_done_ = false;  // replays: stop once done (and acknowledged, if consumed)
+  // The recorders' acknowledgements: started by a node that paces or waits on them
+  // (vehicle_motion, nav_error_monitor), else by finishSetup for a replay.
+  ConsumerAcks consumer_acks_;
   double stallTimeout() const {
     return (progress_step_ < 0 ? startup_timeout_ : stall_timeout_) + 3.0 * input_gap_;
   }
@@ -152,8 +178,6 @@ class SuiteNode {
   void onHealthTimer(const ros::WallTimerEvent&);
   void onGateTimer(const ros::WallTimerEvent&);
   std::vector<std::function<bool()>> gates_;
-  ros::Subscriber consumer_acks_;
-  std::map<std::string, int64_t> acked_;
   ros::WallTime done_since_;
   ros::WallTimer gate_timer_;
 

@@ -31,9 +31,7 @@ class VehicleMotionNode : public SuiteNode {
   GatedPublisher<msg::VehicleTruth> truth_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   ros::Publisher clock_pub_;
-  ros::Subscriber progress_sub_, errors_sub_, consumer_sub_;
-  std::map<std::string, int64_t> consumer_done_;  // external consumers' acknowledged steps
-  int64_t consumersDone() const;
+  ros::Subscriber progress_sub_, errors_sub_;
   int64_t recorder_window_ = 2000;  // steps ahead of the slowest recorder's acknowledgement
   ros::WallTimer pump_timer_;
   int64_t next_ = 0, plant_done_ = -1, monitor_done_ = -1;
