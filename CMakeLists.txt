@@ -39,8 +39,10 @@ catkin_package(
 add_library(free_azimuth_ins_core
   src/lib/math/rotation.cpp
   src/lib/math/earth.cpp
+  src/lib/math/wgs84.cpp
   src/lib/routes/route.cpp
   src/lib/routes/leg_route.cpp
+  src/lib/routes/wgs84_route.cpp
   src/lib/routes/sampled_route.cpp
   src/lib/routes/track_file.cpp
   src/lib/scheme/exchange.cpp
@@ -55,6 +57,11 @@ add_library(free_azimuth_ins_core
   src/lib/loop/closed_loop.cpp
 )
 target_include_directories(free_azimuth_ins_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+# GeographicLib (Debian's libgeographiclib-dev) for the WGS-84 truth: geodesics, geodetic <->
+# ECEF, normal gravity.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+target_link_libraries(free_azimuth_ins_core PUBLIC PkgConfig::GEOGRAPHICLIB)
 set_target_properties(free_azimuth_ins_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Analysis models that only the tests, benchmarks and reports use (chapter I's meridian scheme,
@@ -137,6 +144,7 @@ if(CATKIN_ENABLE_TESTING)
     test_frequency_fit
     test_scenario_yaml
     test_track_file
+    test_wgs84
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
   foreach(t test_urdf test_report test_bag_to_track test_modes test_script_inputs)

@@ -14,7 +14,7 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-diagnostic-msgs
   python3-nav-msgs python3-visualization-msgs python3-rosgraph-msgs python3-tf2-msgs python3-tf2-ros python3-rospkg
   rviz xvfb xauth libgl1-mesa-dri imagemagick python3-numpy python3-matplotlib python3-yaml
-  cmake g++ make
+  libgeographiclib-dev cmake g++ make
 )
 
 missing=()

@@ -13,6 +13,15 @@ exchange_order: 3          # 3 (default): step polynomials; 1: first-order hold;
 exchange_moments_only: false  # true: apply exchange_order 0/1 to the correction moments only
 
 earth:
+  model: sphere            # sphere (default): the truth moves over the seed's sphere S with a
+                           #   radial attraction j; wgs84: over the WGS-84 ellipsoid with its
+                           #   normal gravity (GeographicLib), routes of type legs only (no
+                           #   turns yet), heights and climbs allowed; R and j are then the
+                           #   sphere the scheme is tuned to and computes on, by default the
+                           #   mean radius 6371008.77 m and the mean normal gravity 9.7976 m/s^2;
+                           #   U must be WGS-84's; the position error is the geodesic distance
+                           #   between the true geodetic position and the computed lat/lon read
+                           #   as geodetic
   R: 6371000.0             # m, > 0: radius of the sphere S
   U: 7.292115e-5           # rad/s: spin rate (0 for the seed's non-rotating sphere)
   j: 9.81                  # m/s^2, > 0: gravitational attraction on S (radial)
@@ -55,7 +64,9 @@ route:
     lat_deg: 45.0          # deg, [-90, 90]
     lon_deg: 10.0          # deg
     heading_deg: 30.0      # deg, from North toward East; default 0
-    speed: 10.0            # m/s, [0, 20000]; default 0
+    speed: 10.0            # m/s, [0, 20000]; default 0 (wgs84: along the ellipsoid surface)
+    height_m: 0.0          # m above the ellipsoid, [-500, 100000]; default 0; nonzero needs
+                           #   earth.model wgs84
   jerk_max: 0.05           # m/s^3, > 0: limit on the rate of change of acceleration
   legs:                    # non-empty list, run in order; after the last leg the vehicle
                            #   keeps its speed on a great circle
@@ -63,6 +74,10 @@ route:
     - {type: turn, heading_change_deg: 90, rate_deg_s: 0.5}  # or to_heading_deg; rate > 0
     - {type: speed_change, to_speed: 6, acceleration: 0.05}  # m/s, m/s^2 > 0
     - {type: hold, duration: 60}             # s: keep speed and heading
+    # - {type: climb, to_height_m: 10000, rate_m_s: 10, acceleration: 0.5}  # earth.model wgs84
+    #     only: to_height_m (in [-500, 100000]) or by_height_m; rate_m_s: vertical rate, m/s,
+    #     (0, 1000]; acceleration: vertical, m/s^2, > 0, default 0.5; jerk-limited by jerk_max;
+    #     the horizontal speed is kept; a climb too short for its rate peaks lower
   sway:                    # optional roll and pitch of the body about the track
     roll_amplitude_deg: 3.0   # deg, [0, 45]
     roll_period: 11.0         # s, > 0

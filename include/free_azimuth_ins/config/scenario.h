@@ -9,6 +9,7 @@
 
 #include "free_azimuth_ins/routes/leg_route.h"
 #include "free_azimuth_ins/routes/sampled_route.h"
+#include "free_azimuth_ins/routes/wgs84_route.h"
 #include "free_azimuth_ins/scheme/exchange.h"
 #include "free_azimuth_ins/scheme/gyro_platform.h"
 #include "free_azimuth_ins/scheme/navigation_computer.h"

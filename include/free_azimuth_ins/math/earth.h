@@ -14,7 +14,16 @@
 
 namespace fai {
 
+// The truth's Earth: the seed's sphere S (the default), or the WGS-84 ellipsoid with its normal
+// gravity field (math/wgs84.h, GeographicLib). With wgs84, R and j remain the sphere the scheme
+// is tuned to and computes on (the seed's H = k R / g, (2.48)); the vehicle moves over the
+// ellipsoid and the pendulums feel normal gravity.
+enum class EarthShape { kSphere, kWgs84 };
+constexpr double kWgs84SpinRate = 7.292115e-5;  // rad/s, WGS-84's defining omega
+const char* earthShapeName(EarthShape s);
+
 struct EarthModel {
+  EarthShape model = EarthShape::kSphere;
   double R = 6371000.0;    // radius of the sphere S, m
   double U = 7.292115e-5;  // spin rate, rad/s
   double j = 9.81;         // gravitational attraction at S, m/s^2 (radial)

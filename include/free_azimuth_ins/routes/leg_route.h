@@ -14,7 +14,8 @@
 namespace fai {
 
 struct LegSpec {
-  enum class Type { kGreatCircle, kTurn, kSpeedChange, kHold };
+  // kClimb: WGS-84 only (the sphere has no height).
+  enum class Type { kGreatCircle, kTurn, kSpeedChange, kHold, kClimb };
   Type type = Type::kHold;
   static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   double duration = kUnset;        // s (great_circle or hold)
@@ -23,15 +24,21 @@ struct LegSpec {
   double to_heading = kUnset;      // rad, instead of heading_change: the shorter way round
   double rate = kUnset;            // rad/s, turn rate (> 0)
   double to_speed = kUnset;        // m/s (speed_change)
-  double acceleration = kUnset;    // m/s^2 (> 0)
+  double acceleration = kUnset;    // m/s^2 (> 0); climb: the vertical acceleration limit
+  double to_height = kUnset;       // m above the ellipsoid (climb)
+  double by_height = kUnset;       // m, instead of to_height: the change (climb)
+  double climb_rate = kUnset;      // m/s (> 0): the vertical speed of a climb or descent
 };
 const char* legTypeName(LegSpec::Type t);
+// Accepted heights above the ellipsoid: from below the Dead Sea to the edge of space.
+constexpr double kMinHeight = -500.0, kMaxHeight = 100000.0;
 
 struct LegRouteSpec {
   double lat0 = 0.0;       // rad
   double lon0 = 0.0;       // rad
   double heading0 = 0.0;   // rad, from North toward East
   double speed0 = 0.0;     // m/s
+  double height0 = 0.0;    // m above the ellipsoid (WGS-84 only)
   double jerk_max = 0.05;  // m/s^3, limit on the rate of change of acceleration
   std::vector<LegSpec> legs;
   SwaySpec sway;

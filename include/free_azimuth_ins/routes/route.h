@@ -13,7 +13,11 @@ namespace fai {
 
 struct VehicleState {
   double t = 0.0;
-  Vector3d n_E = Vector3d::UnitZ();        // unit Up at the vehicle (position / R)
+  Vector3d n_E = Vector3d::UnitZ();  // unit Up at the vehicle (position / R)
+  // On WGS-84 (EarthShape::kWgs84) n_E is the ellipsoid normal (geodetic Up), so that
+  // latLonFromUp(n_E) is the geodetic latitude and longitude, and the position is r_E:
+  Vector3d r_E = Vector3d::Zero();         // ECEF position, m (set by WGS-84 routes only)
+  double height = 0.0;                     // above the ellipsoid, m (WGS-84 routes only)
   Vector3d v_E = Vector3d::Zero();         // velocity relative to the Earth, m/s
   Vector3d a_E = Vector3d::Zero();         // d(v_E)/dt in E, m/s^2
   Matrix3d C_BtoE = Matrix3d::Identity();  // body (REP 103: x forward, y left, z up)
@@ -28,7 +32,8 @@ struct InertialKinematics {
   Vector3d n_I;         // unit Up
   Vector3d v_I;         // inertial velocity of the suspension point, m/s
   Vector3d a_I;         // inertial acceleration, m/s^2
-  Vector3d f_I;         // specific force a_I - G_I, with G_I = -j n_I, m/s^2
+  Vector3d f_I;         // specific force a_I - G_I, with G_I = -j n_I (sphere) or WGS-84's
+                        //   normal gravitation at r_E (wgs84), m/s^2
   Matrix3d C_BtoI;      // body attitude
   Vector3d omega_IB_B;  // body inertial rate, body axes
 };

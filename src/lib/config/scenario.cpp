@@ -42,6 +42,40 @@ void Scenario::validate() const {
     route.legs.validate("route");
   else
     route.samples.validate();
+  if (earth.model == EarthShape::kWgs84 && route.kind != RouteConfig::Kind::kLegs)
+    throw ConfigError("route.type", "samples or track_file",
+                      "earth.model wgs84 takes routes of type legs only (sampled and recorded "
+                      "tracks are smoothed on the sphere)");
+  if (route.kind == RouteConfig::Kind::kLegs) {
+    // What the route constructors would reject, here too, so that the loader names the line.
+    const LegRouteSpec& L = route.legs;
+    const bool wgs84 = earth.model == EarthShape::kWgs84;
+    if (!wgs84 && L.height0 != 0.0)
+      throw ConfigError("route.start.height_m", formatValue(L.height0),
+                        "heights need earth.model: wgs84 (the sphere S has none)");
+    double h = L.height0;
+    for (size_t i = 0; i < L.legs.size(); ++i) {
+      const LegSpec& l = L.legs[i];
+      const std::string f = "route.legs[" + std::to_string(i) + "]";
+      if (!wgs84 && l.type == LegSpec::Type::kClimb)
+        throw ConfigError(f, "climb",
+                          "a climb needs earth.model: wgs84 (the sphere S has no height)");
+      if (wgs84 && l.type == LegSpec::Type::kTurn)
+        throw ConfigError(f, "turn",
+                          "turns are not modelled on earth.model wgs84 yet (great_circle, "
+                          "speed_change, hold and climb are): the route follows one geodesic");
+      if (l.type == LegSpec::Type::kClimb) {
+        const bool by = std::isnan(l.to_height);
+        h = by ? h + l.by_height : l.to_height;
+        if (!(h >= kMinHeight && h <= kMaxHeight))
+          throw ConfigError(f + (by ? ".by_height_m" : ".to_height_m"),
+                            formatValue(by ? l.by_height : l.to_height),
+                            "the climb would end at " + formatValue(h) +
+                                " m: heights must stay in [" + formatValue(kMinHeight) + ", " +
+                                formatValue(kMaxHeight) + "] m");
+      }
+    }
+  }
   requireAngleRange("initial.platform_azimuth_deg", initial.platform_azimuth, -720.0, 720.0);
   requireAngleRange("initial.tilt_deg[0]", initial.tilt_x, -5.7, 5.7);
   requireAngleRange("initial.tilt_deg[1]", initial.tilt_y, -5.7, 5.7);
@@ -56,6 +90,13 @@ void Scenario::validate() const {
 }
 
 std::shared_ptr<const Route> makeRoute(const Scenario& s) {
+  if (s.earth.model == EarthShape::kWgs84) {
+    if (s.route.kind != RouteConfig::Kind::kLegs)
+      throw ConfigError("route.type", "samples or track_file",
+                        "earth.model wgs84 takes routes of type legs only (sampled and recorded "
+                        "tracks are smoothed on the sphere)");
+    return std::make_shared<Wgs84Route>(s.route.legs, s.earth);
+  }
   if (s.route.kind == RouteConfig::Kind::kLegs)
     return std::make_shared<LegRoute>(s.route.legs, s.earth);
   return std::make_shared<SampledRoute>(s.route.samples, s.earth);

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "free_azimuth_ins/config/yaml_reader.h"
+#include "free_azimuth_ins/math/wgs84.h"
 #include "free_azimuth_ins/routes/track_file.h"
 
 namespace fai {
@@ -14,7 +15,8 @@ namespace {
 
 LegSpec readLeg(YamlMap& m) {
   LegSpec l;
-  const std::string type = m.choice("type", {"great_circle", "turn", "speed_change", "hold"}, "");
+  const std::string type =
+      m.choice("type", {"great_circle", "turn", "speed_change", "hold", "climb"}, "");
   const double nan = LegSpec::kUnset;
   if (type == "great_circle") {
     l.type = LegSpec::Type::kGreatCircle;
@@ -28,6 +30,12 @@ LegSpec readLeg(YamlMap& m) {
     l.heading_change = m.number("heading_change_deg", nan) * kDegToRad;
     l.to_heading = m.number("to_heading_deg", nan) * kDegToRad;
     l.rate = m.number("rate_deg_s") * kDegToRad;
+  } else if (type == "climb") {  // earth.model wgs84 only
+    l.type = LegSpec::Type::kClimb;
+    l.to_height = m.number("to_height_m", nan);
+    l.by_height = m.number("by_height_m", nan);
+    l.climb_rate = m.number("rate_m_s");
+    l.acceleration = m.number("acceleration", 0.5);
   } else {
     l.type = LegSpec::Type::kSpeedChange;
     l.to_speed = m.number("to_speed");
@@ -139,6 +147,7 @@ void readRoute(YamlMap& r, Scenario& sc) {
     L.lon0 = st.number("lon_deg") * kDegToRad;
     L.heading0 = st.number("heading_deg", 0.0) * kDegToRad;
     L.speed0 = st.number("speed", 0.0);
+    L.height0 = st.number("height_m", 0.0);  // earth.model wgs84 only
     st.finish();
     L.jerk_max = r.number("jerk_max", L.jerk_max);
     const YAML::Node legs = r.node("legs");
@@ -211,6 +220,13 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
   sc.exchange_moments_only = top.boolean("exchange_moments_only", false);
   if (top.has("earth")) {
     YamlMap e = top.map("earth");
+    if (e.choice("model", {"sphere", "wgs84"}, "sphere") == "wgs84") {
+      // The truth on WGS-84; R and j stay the sphere the scheme is tuned to, by default the
+      // ellipsoid's mean radius and mean normal gravity.
+      sc.earth.model = EarthShape::kWgs84;
+      sc.earth.R = wgs84MeanRadius();
+      sc.earth.j = wgs84MeanSurfaceGravity();
+    }
     sc.earth.R = e.number("R", sc.earth.R);
     sc.earth.U = e.number("U", sc.earth.U);
     sc.earth.j = e.number("j", sc.earth.j);

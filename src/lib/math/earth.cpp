@@ -6,10 +6,19 @@
 
 namespace fai {
 
+const char* earthShapeName(EarthShape s) {
+  return s == EarthShape::kWgs84 ? "wgs84" : "sphere";
+}
+
 void EarthModel::validate(const std::string& prefix) const {
   requirePositive(prefix + ".R", R);
   requireFinite(prefix + ".U", U);
   requirePositive(prefix + ".j", j);
+  // Normal gravity's centrifugal part and flattening belong to WGS-84's own spin rate.
+  if (model == EarthShape::kWgs84 && U != kWgs84SpinRate)
+    throw ConfigError(prefix + ".U", formatValue(U),
+                      "must be WGS-84's 7.292115e-5 rad/s with model wgs84 (its normal gravity "
+                      "field is that of this spin)");
 }
 
 Vector3d upFromLatLon(double lat, double lon) {

@@ -36,6 +36,8 @@ const char* legTypeName(LegSpec::Type t) {
       return "speed_change";
     case LegSpec::Type::kHold:
       return "hold";
+    case LegSpec::Type::kClimb:
+      return "climb";
   }
   return "?";
 }
@@ -45,6 +47,7 @@ void LegRouteSpec::validate(const std::string& prefix) const {
   requireAngleRange(prefix + ".start.lon_deg", lon0, -360.0, 360.0);
   requireAngleFinite(prefix + ".start.heading_deg", heading0);
   requireRange(prefix + ".start.speed", speed0, 0.0, 20000.0);
+  requireRange(prefix + ".start.height_m", height0, kMinHeight, kMaxHeight);
   requirePositive(prefix + ".jerk_max", jerk_max);
   if (legs.empty())
     throw ConfigError(prefix + ".legs", "[]", "a route needs at least one leg");
@@ -77,6 +80,18 @@ void LegRouteSpec::validate(const std::string& prefix) const {
         requireRange(f + ".to_speed", l.to_speed, 0.0, 20000.0);
         requirePositive(f + ".acceleration", l.acceleration);
         break;
+      case LegSpec::Type::kClimb:
+        if (isSet(l.to_height) == isSet(l.by_height))
+          throw ConfigError(f, "climb", "give exactly one of to_height_m or by_height_m");
+        if (isSet(l.to_height))
+          requireRange(f + ".to_height_m", l.to_height, kMinHeight, kMaxHeight);
+        if (isSet(l.by_height))
+          requireRange(f + ".by_height_m", l.by_height, kMinHeight - kMaxHeight,
+                       kMaxHeight - kMinHeight);
+        requireRange(f + ".rate_m_s", l.climb_rate, 0.0, 1000.0);
+        requirePositive(f + ".rate_m_s", l.climb_rate);
+        requirePositive(f + ".acceleration", l.acceleration);
+        break;
     }
   }
   sway.validate(prefix + ".sway");
@@ -85,6 +100,14 @@ void LegRouteSpec::validate(const std::string& prefix) const {
 LegRoute::LegRoute(const LegRouteSpec& spec, const EarthModel& earth) : spec_(spec), earth_(earth) {
   earth_.validate();
   spec_.validate("route");
+  // The sphere has no height: heights and climbs need the WGS-84 truth (wgs84_route.h).
+  if (spec_.height0 != 0.0)
+    throw ConfigError("route.start.height_m", formatValue(spec_.height0),
+                      "heights need earth.model: wgs84 (the sphere S has none)");
+  for (size_t i = 0; i < spec_.legs.size(); ++i)
+    if (spec_.legs[i].type == LegSpec::Type::kClimb)
+      throw ConfigError("route.legs[" + std::to_string(i) + "]", "climb",
+                        "a climb needs earth.model: wgs84 (the sphere S has no height)");
   const double J = spec_.jerk_max;
   // Initial track frame: x along the heading, y to the left, z Up.
   const Matrix3d G = C_GtoE(spec_.lat0, spec_.lon0);
@@ -155,6 +178,8 @@ LegRoute::LegRoute(const LegRouteSpec& spec, const EarthModel& earth) : spec_(sp
       }
       case LegSpec::Type::kHold:
         push(l.duration, 0, 0, 0, 0, leg);
+        break;
+      case LegSpec::Type::kClimb:  // rejected above
         break;
       case LegSpec::Type::kSpeedChange:
         if (l.to_speed != v)

@@ -4,10 +4,33 @@
 #include <cmath>
 
 #include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/math/wgs84.h"
 
 namespace fai {
 
+namespace {
+
+// WGS-84: the position is r_E, and the attraction is the normal field's gravitation (without
+// its centrifugal part, which the rotating frame's terms supply), so f_I = a_I - G_I is what
+// pendulums read: normal gravity's plumb line at the vehicle's height.
+InertialKinematics toInertialWgs84(const VehicleState& s, const EarthModel& earth) {
+  const Matrix3d C_EtoI = earth.C_EtoI(s.t);
+  const Vector3d W(0.0, 0.0, earth.U);
+  InertialKinematics k;
+  k.n_I = C_EtoI * s.n_E;
+  k.v_I = C_EtoI * (s.v_E + W.cross(s.r_E));
+  k.a_I = C_EtoI * (s.a_E + 2.0 * W.cross(s.v_E) + W.cross(W.cross(s.r_E)));
+  k.f_I = k.a_I - C_EtoI * wgs84Gravitation_E(s.r_E);
+  k.C_BtoI = C_EtoI * s.C_BtoE;
+  k.omega_IB_B = s.omega_EB_B + s.C_BtoE.transpose() * W;
+  return k;
+}
+
+}  // namespace
+
 InertialKinematics toInertial(const VehicleState& s, const EarthModel& earth) {
+  if (earth.model == EarthShape::kWgs84)
+    return toInertialWgs84(s, earth);
   const Matrix3d C_EtoI = earth.C_EtoI(s.t);
   const Vector3d W(0.0, 0.0, earth.U);
   const Vector3d r_E = earth.R * s.n_E;

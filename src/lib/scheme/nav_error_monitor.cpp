@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "free_azimuth_ins/math/wgs84.h"
+
 namespace fai {
 
 Eigen::Vector2d levelAngles(const Matrix3d& C, const Vector3d& n_in) {
@@ -24,10 +26,20 @@ NavigationErrors computeErrors(const VehicleTruth& truth, const PlatformState& p
   const Matrix3d C_PtoI = platform.q_PtoI.toRotationMatrix();
   const Matrix3d C_PtoE = earth.C_EtoI(truth.t).transpose() * C_PtoI;
   e.azimuth_true = azimuthOf(C_PtoE.col(1), truth.state.n_E);
-  e.position_error = greatCircleDistance(nav.C_PtoE.col(2), truth.state.n_E, earth.R);
-  if (nav.form != NavForm::kDirectionCosine)
-    e.position_error =
-        greatCircleDistance(upFromLatLon(nav.lat, nav.lon), truth.state.n_E, earth.R);
+  if (earth.model == EarthShape::kWgs84) {
+    // Like with like on WGS-84: the computer's latitude and longitude (from its sphere, the
+    // direction of its platform normal) are read as geodetic coordinates, which is what a user
+    // of them would do, and the error is the geodesic distance on the ellipsoid to the true
+    // geodetic position (latLonFromUp of the ellipsoid normal n_E). Heights are not compared.
+    const GeoPosition c = nav.form == NavForm::kDirectionCosine ? latLonFromUp(nav.C_PtoE.col(2))
+                                                                : GeoPosition{nav.lat, nav.lon};
+    e.position_error = wgs84GeodesicDistance(g.lat, g.lon, c.lat, c.lon);
+  } else {
+    e.position_error = greatCircleDistance(nav.C_PtoE.col(2), truth.state.n_E, earth.R);
+    if (nav.form != NavForm::kDirectionCosine)
+      e.position_error =
+          greatCircleDistance(upFromLatLon(nav.lat, nav.lon), truth.state.n_E, earth.R);
+  }
   e.tilt = angleBetween(C_PtoI.col(2), truth.inertial.n_I);
   const Eigen::Vector2d ab = levelAngles(C_PtoI, truth.inertial.n_I);
   e.alpha = ab.x();

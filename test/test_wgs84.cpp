@@ -1,0 +1,286 @@
+// The WGS-84 truth (earth.model: wgs84) against GeographicLib's own solutions and the published
+// WGS-84 figures: geodesic legs end where Geodesic::Direct puts them, the truth's specific force
+// at rest is normal gravity, climbs reach their height at their rate, and bad input names the
+// key. The sphere stays the default.
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/Geodesic.hpp>
+
+#include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/math/wgs84.h"
+#include "free_azimuth_ins/routes/wgs84_route.h"
+#include "test_helpers.h"
+
+using namespace fai_test;
+
+namespace {
+
+EarthModel wgs84Earth() {
+  EarthModel e;
+  e.model = EarthShape::kWgs84;
+  e.R = wgs84MeanRadius();
+  e.j = wgs84MeanSurfaceGravity();
+  return e;
+}
+
+LegSpec distanceLeg(double metres) {
+  LegSpec l;
+  l.type = LegSpec::Type::kGreatCircle;
+  l.distance = metres;
+  return l;
+}
+
+LegSpec climb(double to_height, double rate, double acceleration) {
+  LegSpec l;
+  l.type = LegSpec::Type::kClimb;
+  l.to_height = to_height;
+  l.climb_rate = rate;
+  l.acceleration = acceleration;
+  return l;
+}
+
+// ECEF of GeographicLib's Direct solution from the start, at arc length s and height h.
+Vector3d directEcef(const LegRouteSpec& L, double s, double h) {
+  double lat2, lon2;
+  GeographicLib::Geodesic::WGS84().Direct(L.lat0 / kDeg, L.lon0 / kDeg, L.heading0 / kDeg, s, lat2,
+                                          lon2);
+  double X, Y, Z;
+  GeographicLib::Geocentric::WGS84().Forward(lat2, lon2, h, X, Y, Z);
+  return Vector3d(X, Y, Z);
+}
+
+}  // namespace
+
+// Each leg's end against Geodesic::Direct (the route's point at the leg's accumulated arc
+// length) to 1 mm, and the geodesic distance back to the start (Geodesic::Inverse) equal to the
+// distance run. The legs' distances follow from their durations and speeds in closed form.
+TEST(Wgs84Truth, GreatCircleLegsEndWhereGeodesicDirectSays) {
+  for (double heading_deg : {0.0, 90.0, 37.0}) {
+    LegRouteSpec L;
+    L.lat0 = 50 * kDeg;
+    L.lon0 = -5 * kDeg;
+    L.heading0 = heading_deg * kDeg;
+    L.speed0 = 250.0;
+    L.height0 = 10000.0;
+    L.legs = {greatCircle(3600.0), distanceLeg(500e3), speedChange(200.0, 0.5),
+              greatCircle(1800.0)};
+    const Wgs84Route route(L, wgs84Earth());
+    // Speed change 250 -> 200 at 0.5 m/s^2, jerk 0.05: ramps 10 s, hold 90 s, total 110 s at a
+    // mean speed of 225 m/s (the profile is symmetric).
+    const double t1 = 3600.0, t2 = t1 + 500e3 / 250.0, t3 = t2 + 110.0, t4 = t3 + 1800.0;
+    const double s1 = 900e3, s2 = s1 + 500e3, s3 = s2 + 110.0 * 225.0, s4 = s3 + 1800.0 * 200.0;
+    EXPECT_NEAR(route.endTime(), t4, 1e-9);
+    const double ts[] = {t1, t2, t3, t4}, ss[] = {s1, s2, s3, s4};
+    for (int i = 0; i < 4; ++i) {
+      const VehicleState st = route.at(ts[i]);
+      EXPECT_LT((st.r_E - directEcef(L, ss[i], 10000.0)).norm(), 1e-3)
+          << "heading " << heading_deg << ", leg " << i;
+      const GeoPosition g = latLonFromUp(st.n_E);  // geodetic: n_E is the ellipsoid normal
+      double s12;
+      GeographicLib::Geodesic::WGS84().Inverse(L.lat0 / kDeg, L.lon0 / kDeg, g.lat / kDeg,
+                                               g.lon / kDeg, s12);
+      EXPECT_NEAR(s12, ss[i], 1e-3) << "heading " << heading_deg << ", leg " << i;
+      EXPECT_NEAR(st.height, 10000.0, 1e-9);
+    }
+  }
+}
+
+// The velocity and acceleration the truth hands on are the derivatives of its position:
+// central differences of r_E (and v_E) over +-0.5 s, whose truncation error is
+// (0.5 s)^2/6 |r'''| ~ 1e-8 m/s (v^3/R^2 ~ 4e-7 m/s^3) and rounding ~1e-9 m / 1 s.
+TEST(Wgs84Truth, VelocityAndAccelerationAreDerivativesOfThePosition) {
+  LegRouteSpec L;
+  L.lat0 = 45 * kDeg;
+  L.lon0 = 10 * kDeg;
+  L.heading0 = 30 * kDeg;
+  L.speed0 = 250.0;
+  L.height0 = 2000.0;
+  L.legs = {greatCircle(100.0), climb(6000.0, 15.0, 0.5), speedChange(150.0, 0.3),
+            greatCircle(100.0)};
+  const Wgs84Route route(L, wgs84Earth());
+  for (double t = 50.0; t < route.endTime(); t += 37.3) {
+    const double d = 0.5;
+    const VehicleState a = route.at(t - d), b = route.at(t), c = route.at(t + d);
+    EXPECT_TRUE(vectorsNear(b.v_E, (c.r_E - a.r_E) / (2 * d), 2e-6)) << "t = " << t;
+    // Jerk-limited: a_E has kinks at the breakpoints, where the central difference of v_E
+    // differs by up to jerk * d / 4; elsewhere it agrees to rounding.
+    EXPECT_TRUE(vectorsNear(b.a_E, (c.v_E - a.v_E) / (2 * d), 2e-2 * d)) << "t = " << t;
+    EXPECT_NEAR(b.n_E.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(b.C_BtoE.col(2).dot(b.n_E), 1.0, 1e-12);  // body level on the ellipsoid normal
+  }
+}
+
+// At rest, the truth's specific force is minus normal gravity: its magnitude the published
+// WGS-84 values at the equator and the poles (NIMA TR8350.2: 9.7803253359 and 9.8321849378
+// m/s^2; GeographicLib reproduces them to 1e-10), its direction the ellipsoid normal there.
+TEST(Wgs84Truth, SpecificForceAtRestIsNormalGravity) {
+  const EarthModel earth = wgs84Earth();
+  struct Case {
+    double lat_deg, gamma;
+  } cases[] = {{0.0, 9.7803253359}, {90.0, 9.8321849378}, {-90.0, 9.8321849378}};
+  for (const Case& c : cases) {
+    LegRouteSpec L;
+    L.lat0 = c.lat_deg * kDeg;
+    L.lon0 = 20 * kDeg;
+    L.speed0 = 0.0;
+    L.legs = {greatCircle(10.0)};
+    const Wgs84Route route(L, earth);
+    for (double t : {0.0, 3600.0}) {
+      const InertialKinematics k = toInertial(route.at(t), earth);
+      EXPECT_NEAR(k.f_I.norm(), c.gamma, 2e-10) << "lat " << c.lat_deg;
+      EXPECT_LT(angleBetween(k.f_I, k.n_I), 1e-12) << "lat " << c.lat_deg;
+    }
+  }
+  // At 45 N, 10 km: magnitude and deflection as NormalGravity::Gravity gives them (model.md:
+  // gammay = -8.14e-5, gammaz = -9.7754 m/s^2): the plumb line's up direction leans 1.7 arcsec
+  // north of the ellipsoid normal there.
+  LegRouteSpec L;
+  L.lat0 = 45 * kDeg;
+  L.height0 = 10000.0;
+  L.legs = {greatCircle(10.0)};
+  const Wgs84Route route(L, earth);
+  const VehicleState st = route.at(0.0);
+  const InertialKinematics k = toInertial(st, earth);
+  double deflection;
+  const double gamma = wgs84NormalGravity(45 * kDeg, 10000.0, &deflection);
+  EXPECT_NEAR(k.f_I.norm(), gamma, 1e-12);
+  EXPECT_NEAR(gamma, 9.7754, 1e-4);
+  const Vector3d north = C_GtoE(45 * kDeg, 0.0).col(1);
+  EXPECT_NEAR(std::atan2(k.f_I.dot(north), k.f_I.dot(k.n_I)), deflection, 1e-12);
+  EXPECT_NEAR(deflection / (kDeg / 3600), 1.7, 0.1);
+}
+
+// A climb from 1000 m to 10 km at 10 m/s, vertical acceleration 0.5 m/s^2, jerk 0.05 m/s^3:
+// vertical-rate ramps of 10 + 10 + 10 s (jerk, hold 0.5 m/s^2, jerk), each covering
+// rate * 30 s / 2; hold 9000/10 - 30 s. It reaches 10 km 930 s after its start and holds it;
+// the rate peaks at exactly 10 m/s. A descent by 9500 m: 980 s. A climb of 10 m is too short
+// for 10 m/s: it peaks at w with w * 2 sqrt(w/J) = 10 m (w = 1.077 m/s, ramps of 9.28 s).
+TEST(Wgs84Truth, ClimbReachesItsHeightAtItsRate) {
+  LegRouteSpec L;
+  L.lat0 = 30 * kDeg;
+  L.heading0 = 90 * kDeg;
+  L.speed0 = 200.0;
+  L.height0 = 1000.0;
+  LegSpec down = climb(LegSpec::kUnset, 10.0, 0.5);
+  down.by_height = -9500.0;
+  L.legs = {greatCircle(100.0), climb(10000.0, 10.0, 0.5), greatCircle(100.0), down,
+            climb(510.0, 10.0, 0.5)};
+  const Wgs84Route route(L, wgs84Earth());
+  const double t_top = 100.0 + 930.0, t_down = t_top + 100.0 + 980.0;
+  EXPECT_NEAR(route.heightAt(t_top), 10000.0, 1e-6);
+  EXPECT_LT(route.heightAt(t_top - 1.0), 10000.0 - 1e-3);
+  const double w_short = std::cbrt(std::pow(10.0 / 2.0 * std::sqrt(0.05), 2.0));
+  EXPECT_NEAR(w_short, 1.077, 1e-3);
+  EXPECT_NEAR(route.endTime(), t_down + 4.0 * std::sqrt(w_short / 0.05), 1e-6);
+  const VehicleState peak = route.at(t_down + 2.0 * std::sqrt(w_short / 0.05));
+  EXPECT_NEAR(peak.v_E.dot(peak.n_E), w_short, 1e-9);
+  EXPECT_NEAR(route.heightAt(t_top + 50.0), 10000.0, 1e-6);
+  EXPECT_NEAR(route.heightAt(t_down), 500.0, 1e-6);
+  EXPECT_NEAR(route.heightAt(route.endTime()), 510.0, 1e-6);
+  double w_max = 0.0, w_min = 0.0, b_max = 0.0;
+  for (double t = 0.0; t <= route.endTime(); t += 0.5) {
+    const VehicleState st = route.at(t);
+    const double w = st.v_E.dot(st.n_E);
+    w_max = std::max(w_max, w);
+    w_min = std::min(w_min, w);
+    if (t > t_down) {
+      EXPECT_LT(w, 10.0 - 1e-3);  // 10 m in 10 m/s: too short to reach the rate
+    }
+    // Vertical acceleration: d(v.n)/dt = a.n + v.dn/dt; v.dn/dt = speed^2 kappa ~ 6e-3 m/s^2.
+    b_max = std::max(b_max, std::fabs(st.a_E.dot(st.n_E)));
+    EXPECT_NEAR(st.height, route.heightAt(t), 1e-9);
+  }
+  EXPECT_NEAR(w_max, 10.0, 1e-9);
+  EXPECT_NEAR(w_min, -10.0, 1e-9);
+  EXPECT_LT(b_max, 0.5 + 200.0 * 200.0 / 6.3e6 + 1e-6);
+}
+
+// The scheme on WGS-84 is tuned to the mean sphere by default, and says so.
+TEST(Wgs84Config, DefaultsAreTheMeanSphere) {
+  const Scenario sc = loadScenarioText(R"(
+name: t
+duration: 10
+earth: {model: wgs84}
+route:
+  type: legs
+  start: {lat_deg: 45, lon_deg: 10, heading_deg: 0, speed: 250, height_m: 10000}
+  legs:
+    - {type: great_circle, duration: 10}
+    - {type: climb, by_height_m: 100, rate_m_s: 5}
+)",
+                                       "t.yaml");
+  EXPECT_EQ(sc.earth.model, EarthShape::kWgs84);
+  EXPECT_NEAR(sc.earth.R, 6371008.7714, 1e-4);  // (2a + b)/3
+  // Area-weighted mean of normal gravity on the ellipsoid (about 9.7976 m/s^2).
+  EXPECT_NEAR(sc.earth.j, 9.7976, 1e-4);
+  EXPECT_EQ(sc.route.legs.legs[1].type, LegSpec::Type::kClimb);
+  EXPECT_NEAR(sc.route.legs.legs[1].acceleration, 0.5, 0);
+  const Scenario sphere = loadScenarioText(R"(
+name: t
+duration: 10
+route:
+  type: legs
+  start: {lat_deg: 45, lon_deg: 10}
+  legs:
+    - {type: great_circle, duration: 10}
+)",
+                                           "t.yaml");
+  EXPECT_EQ(sphere.earth.model, EarthShape::kSphere);
+  EXPECT_EQ(sphere.earth.R, 6371000.0);
+  EXPECT_EQ(sphere.earth.j, 9.81);
+}
+
+// Bad input: one message naming file:line and the key.
+TEST(Wgs84Config, BadInputNamesTheKey) {
+  const std::string base = R"(
+name: t
+duration: 100
+earth: {model: wgs84}
+route:
+  type: legs
+  start: {lat_deg: 45, lon_deg: 10, heading_deg: 30, speed: 10, height_m: 0}
+  legs:
+    - {type: great_circle, duration: 50}
+    - {type: climb, to_height_m: 1000, rate_m_s: 10}
+)";
+  auto errorOf = [&](const std::string& find, const std::string& replace) -> std::string {
+    std::string text = base;
+    const size_t at = text.find(find);
+    if (at == std::string::npos)
+      return "test bug: '" + find + "' not in the base";
+    text.replace(at, find.size(), replace);
+    try {
+      loadScenarioText(text, "case.yaml");
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOf("", ""), "");
+  struct Case {
+    std::string find, replace, expect;
+  } cases[] = {
+      {"model: wgs84", "model: ellipsoid", "case.yaml:4:16: earth.model: 'ellipsoid' is invalid"},
+      {"height_m: 0", "height_m: -501", "case.yaml:7:75: route.start.height_m: -501 is invalid"},
+      {"height_m: 0", "height_m: 100001", "route.start.height_m: 100001 is invalid"},
+      {"to_height_m: 1000", "to_height_m: 100001", "case.yaml:10:34: route.legs[1].to_height_m"},
+      {"to_height_m: 1000", "by_height_m: -600", "route.legs[1].by_height_m: -600 is invalid"},
+      {"rate_m_s: 10", "rate_m_s: 0", "case.yaml:10:50: route.legs[1].rate_m_s: 0 is invalid"},
+      {"rate_m_s: 10", "rate_m_s: -2", "route.legs[1].rate_m_s: -2 is invalid"},
+      {"{type: climb, to_height_m: 1000, rate_m_s: 10}", "{type: climb, rate_m_s: 10}",
+       "route.legs[1]: climb is invalid (give exactly one of to_height_m or by_height_m)"},
+      {"{type: great_circle, duration: 50}", "{type: turn, heading_change_deg: 9, rate_deg_s: 1}",
+       "route.legs[0]: turn is invalid (turns are not modelled on earth.model wgs84"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = errorOf(c.find, c.replace);
+    EXPECT_NE(e.find(c.expect), std::string::npos) << "got: " << e << "\nexpected: " << c.expect;
+  }
+  // On the sphere a climb is refused (no height there); a zero start height is accepted.
+  const std::string e = errorOf("earth: {model: wgs84}", "earth: {model: sphere}");
+  EXPECT_NE(e.find("route.legs[1]: climb is invalid (a climb needs earth.model: wgs84"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("case.yaml:10:"), std::string::npos) << e;
+  const std::string u = errorOf("{model: wgs84}", "{model: wgs84, U: 7.3e-5}");
+  EXPECT_NE(u.find("earth.U: 7.3e-05 is invalid"), std::string::npos) << u;
+}
