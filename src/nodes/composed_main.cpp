@@ -1,9 +1,10 @@
-// composed_suite: the six nodes' classes in one process (nodelets do not work on this Debian;
-// roscpp's intra-process path carries the messages by pointer). Each class reads its
+// composed_suite: the six nodes' classes in one process (nodelets do not work on this Debian).
+// The loop's messages go between them by pointer over the InProcessBus (lockstep.h), and out
+// through roscpp to anything outside the process that subscribes. Each class reads its
 // parameters from /<node name>/ exactly as the separate nodes do, and every block computes by
 // step number only, so the results are the same bits as the separate nodes' and the library's.
-// One thread: the loop's data callbacks run right after the publish that caused them (see
-// ChainedCallbackQueue in lockstep.h), so a published truth message runs the whole step.
+// One thread: the loop's data callbacks run right after the publish that caused them, so a
+// published truth message runs the whole step.
 // A second thread does not pay: handing messages between threads costs more than a step.
 #include <memory>
 #include <vector>
@@ -21,8 +22,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "free_azimuth_ins_suite");
   ros::NodeHandle nh;
   ros::param::set(fr::topics::kComposedParam, true);
-  fr::ChainedCallbackQueue chain;
-  fr::ChainedCallbackQueue::install(&chain);
+  fr::InProcessBus bus;
+  fr::InProcessBus::install(&bus);
   std::vector<std::unique_ptr<fr::SuiteNode>> nodes;
   try {
     // Consumers first, so the vehicle finds its subscribers connected.

@@ -1,8 +1,8 @@
 #include "free_azimuth_ins/ros/navigation_computer_node.h"
 
-#include "free_azimuth_ins/ros/node_params.h"
-
 #include <algorithm>
+
+#include "free_azimuth_ins/ros/node_params.h"
 
 namespace fai {
 namespace ros_io {

@@ -11,64 +11,29 @@ namespace fai {
 namespace ros_io {
 
 namespace {
-ChainedCallbackQueue* g_chain = nullptr;
-
-// Runs the chain from the spinner when a message came from another thread.
-class DrainCallback : public ros::CallbackInterface {
- public:
-  explicit DrainCallback(ChainedCallbackQueue* q) : q_(q) {}
-  CallResult call() override {
-    q_->drain();
-    return Success;
-  }
-
- private:
-  ChainedCallbackQueue* q_;
-};
+InProcessBus* g_bus = nullptr;
 }  // namespace
 
-ChainedCallbackQueue::ChainedCallbackQueue() : owner_(std::this_thread::get_id()) {}
-
-ChainedCallbackQueue* ChainedCallbackQueue::instance() {
-  return g_chain;
+InProcessBus* InProcessBus::instance() {
+  return g_bus;
 }
-void ChainedCallbackQueue::install(ChainedCallbackQueue* q) {
-  g_chain = q;
+void InProcessBus::install(InProcessBus* bus) {
+  g_bus = bus;
 }
 
-void ChainedCallbackQueue::addCallback(const ros::CallbackInterfacePtr& callback, uint64_t) {
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    pending_.push_back(callback);
-  }
-  // A message from outside the process arrives in roscpp's network thread: let the spinner
-  // (the owning thread) run it.
-  if (std::this_thread::get_id() != owner_)
-    ros::getGlobalCallbackQueue()->addCallback(boost::make_shared<DrainCallback>(this));
-}
-
-void ChainedCallbackQueue::drain() {
-  if (std::this_thread::get_id() != owner_ || draining_)
-    return;
+void InProcessBus::drain() {
+  if (draining_)
+    return;  // the running drain takes what was queued
   draining_ = true;
   struct Reset {
     bool* f;
     ~Reset() { *f = false; }
   } reset{&draining_};
-  for (;;) {
-    ros::CallbackInterfacePtr cb;
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (pending_.empty())
-        break;
-      cb = pending_.front();
-      pending_.pop_front();
-    }
+  while (!pending_.empty()) {
+    const auto item = std::move(pending_.front());
+    pending_.pop_front();
     try {
-      if (cb->call() == ros::CallbackInterface::TryAgain) {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        pending_.push_back(cb);
-      }
+      (*item.first)(item.second);
     } catch (const std::exception& e) {
       ROS_ERROR("free_azimuth_ins: a callback failed: %s", e.what());
     }
@@ -141,8 +106,8 @@ SuiteNode::SuiteNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
   if (params_.boolean("immediate_delivery")) {
     if (!composed_)
       data_queue_ = &immediate;
-    else if (ChainedCallbackQueue::instance())
-      data_queue_ = ChainedCallbackQueue::instance();
+    else
+      bus_ = InProcessBus::instance();
   }
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", outQueue(10));
   progress_wall_ = ros::WallTime::now();
@@ -183,11 +148,13 @@ void SuiteNode::fatal(const std::string& why) {
 }
 
 void SuiteNode::progressed(int64_t step) {
+  // No clock read per step (six nodes, every step): the health timer notes when the step
+  // last moved, which is all the stall watchdog needs at its resolution.
   progress_step_ = step;
-  progress_wall_ = ros::WallTime::now();
   stall_reported_ = false;
   if (!exit_when_done_)
     return;
+  progress_wall_ = ros::WallTime::now();
   // A replay reports its own pace, start-up excluded (from its first step to its last).
   if (first_progress_wall_.isZero()) {
     first_progress_wall_ = progress_wall_;
@@ -203,7 +170,7 @@ void SuiteNode::progressed(int64_t step) {
   }
 }
 
-std::string SuiteNode::publisherNote(const ros::Subscriber& s) {
+std::string SuiteNode::publisherNote(const StepInput& s) {
   const uint32_t n = s.getNumPublishers();
   if (n == 0)
     return " -- nothing publishes " + s.getTopic() + " any more (its node is gone or never came)";
@@ -233,6 +200,10 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
     }
   }
   const std::string waiting = done() ? "" : waitingFor();
+  if (progress_step_ != seen_step_) {
+    seen_step_ = progress_step_;
+    progress_wall_ = ros::WallTime::now();
+  }
   const double idle = (ros::WallTime::now() - progress_wall_).toSec();
   const bool stalled = !waiting.empty() && idle > stallTimeout();
   if (stalled && !stall_reported_) {

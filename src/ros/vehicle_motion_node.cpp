@@ -57,8 +57,11 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
       },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   consumer_acks_.start(nh_, recorder_, &mutex_, [this] { pump(); });
-  pump_timer_ =
-      nh_.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { pump(); });
+  // Flat out, the acknowledgements drive pump(); the timer only paces a real-time run and
+  // restarts a pump that found the graph not yet connected (each timer event costs a thread
+  // wake-up: 2 ms flat out was a few percent of the run).
+  pump_timer_ = nh_.createWallTimer(ros::WallDuration(realtime_factor_ > 0 ? 0.002 : 0.02),
+                                    [this](const ros::WallTimerEvent&) { pump(); });
   gate(&sample_pub_);
   gate(&fix_pub_);
   finishSetup();

@@ -20,7 +20,7 @@ class CorrectionIntegratorsNode : public SuiteNode {
   void process();
   CorrectionIntegrators integrators_;
   StepQueue<PendulumAngles> angles_q_;
-  ros::Subscriber angles_sub_;
+  StepInput angles_sub_;
   GatedPublisher<msg::CorrectionMoments> moments_pub_, sample_pub_;
   int64_t k_ = 0;
 };

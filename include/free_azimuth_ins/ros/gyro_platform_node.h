@@ -27,7 +27,7 @@ class GyroPlatformNode : public SuiteNode {
   GyroPlatform plant_;
   StepQueue<VehicleTruth> truth_q_;
   StepQueue<CorrectionMoments> moments_q_;
-  ros::Subscriber truth_sub_, moments_sub_;
+  StepInput truth_sub_, moments_sub_;
   GatedPublisher<msg::PlatformState> state_pub_, sample_pub_;
   GatedPublisher<msg::LoopProgress> progress_pub_;
   GatedPublisher<sensor_msgs::JointState> joints_pub_;

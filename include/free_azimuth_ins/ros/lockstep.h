@@ -8,13 +8,16 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <mutex>
+#include <map>
+#include <memory>
 #include <string>
-#include <thread>
 #include <utility>
+#include <vector>
 
 #include <ros/callback_queue_interface.h>
 #include <ros/publisher.h>
+#include <ros/subscriber.h>
+#include <boost/shared_ptr.hpp>
 
 namespace fai {
 namespace ros_io {
@@ -73,13 +76,15 @@ class StepQueue {
   std::deque<std::pair<int64_t, T>> q_;
 };
 
-// The loop's data callbacks without roscpp's queue hand-off (about 0.8 us a delivery):
+// The loop's data callbacks without roscpp's queue hand-off:
 //  - separate processes: ImmediateCallbackQueue runs each callback at once in roscpp's network
 //    thread, which delivers the message (that thread is the only one running them);
-//  - the composed process: ChainedCallbackQueue collects the callbacks a publish call triggers
-//    and runs them right after that call returns, in the publishing thread. Running them inside
-//    the call would nest publishes under roscpp's publication locks and can deadlock against
-//    its network thread when a new connection arrives.
+//  - the composed process: InProcessBus carries the loop's messages between the node classes
+//    by pointer, without roscpp (whose intra-process path costs several locks, a queue item
+//    and a callback-queue call per message and subscriber: about 4 us of a 6 us step). A
+//    publish queues the topic's in-process callbacks and runs them right after, in the
+//    publishing thread (never nested inside a publish); roscpp still publishes every message
+//    whenever something outside the process subscribes (a recorder, rviz, rostopic).
 // Each node's process() is guarded against re-entry. Results depend only on step numbers.
 class ImmediateCallbackQueue : public ros::CallbackQueueInterface {
  public:
@@ -89,22 +94,59 @@ class ImmediateCallbackQueue : public ros::CallbackQueueInterface {
   void removeByID(uint64_t /*owner_id*/) override {}
 };
 
-class ChainedCallbackQueue : public ros::CallbackQueueInterface {
+class InProcessBus {
  public:
-  ChainedCallbackQueue();
-  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t owner_id) override;
-  void removeByID(uint64_t /*owner_id*/) override {}
-  // Runs the collected callbacks (and those they cause), unless already running them.
+  using Callback = std::function<void(const boost::shared_ptr<const void>&)>;
+  // The process's bus, if the composed suite installed one.
+  static InProcessBus* instance();
+  static void install(InProcessBus* bus);
+
+  // Subscriptions and advertisements are made while the nodes are constructed.
+  void subscribe(const std::string& topic, Callback cb) {
+    subscribers_[topic].push_back(std::make_shared<const Callback>(std::move(cb)));
+  }
+  void advertise(const std::string& topic) { ++publishers_[topic]; }
+  int subscribers(const std::string& topic) const {
+    const auto it = subscribers_.find(topic);
+    return it == subscribers_.end() ? 0 : static_cast<int>(it->second.size());
+  }
+  int publishers(const std::string& topic) const {
+    const auto it = publishers_.find(topic);
+    return it == publishers_.end() ? 0 : it->second;
+  }
+  // Queues the topic's callbacks with the message; drain() runs them.
+  void deliver(const std::string& topic, const boost::shared_ptr<const void>& m) {
+    const auto it = subscribers_.find(topic);
+    if (it == subscribers_.end())
+      return;
+    for (const auto& cb : it->second)
+      pending_.emplace_back(cb, m);
+  }
+  // Runs the queued callbacks (and those they cause) unless already running them.
   void drain();
-  // The process's chain, if the composed suite set one up.
-  static ChainedCallbackQueue* instance();
-  static void install(ChainedCallbackQueue* q);
 
  private:
-  std::mutex mutex_;
-  std::deque<ros::CallbackInterfacePtr> pending_;
+  std::map<std::string, std::vector<std::shared_ptr<const Callback>>> subscribers_;
+  std::map<std::string, int> publishers_;
+  std::deque<std::pair<std::shared_ptr<const Callback>, boost::shared_ptr<const void>>> pending_;
   bool draining_ = false;
-  std::thread::id owner_;
+};
+
+// The input side of a step topic: a roscpp subscription, or the bus's (same queries).
+class StepInput {
+ public:
+  StepInput() = default;
+  explicit StepInput(ros::Subscriber sub) : sub_(std::move(sub)) {}
+  StepInput(std::string topic, const InProcessBus* bus) : topic_(std::move(topic)), bus_(bus) {}
+  std::string getTopic() const { return bus_ ? topic_ : sub_.getTopic(); }
+  uint32_t getNumPublishers() const {
+    return bus_ ? static_cast<uint32_t>(bus_->publishers(topic_)) : sub_.getNumPublishers();
+  }
+
+ private:
+  ros::Subscriber sub_;
+  std::string topic_;
+  const InProcessBus* bus_ = nullptr;
 };
 
 // Holds messages until the topic has at least `min_subscribers`, so that nothing published
@@ -114,37 +156,51 @@ class GatedPublisher {
  public:
   GatedPublisher() = default;
   GatedPublisher(ros::Publisher pub, int min_subscribers)
-      : pub_(std::move(pub)), min_(min_subscribers) {}
+      : pub_(std::move(pub)),
+        min_(min_subscribers),
+        topic_(pub_.getTopic()),
+        bus_(InProcessBus::instance()) {
+    if (bus_)
+      bus_->advertise(topic_);
+  }
   void publish(const boost::shared_ptr<M>& m) {
     if (!open_) {
       held_.push_back(m);
       flush();
       return;
     }
-    pub_.publish(m);
-    if (ChainedCallbackQueue* chain = ChainedCallbackQueue::instance())
-      chain->drain();
+    if (!bus_)
+      return pub_.publish(m);
+    bus_->deliver(topic_, m);
+    if (pub_.getNumSubscribers() > 0)  // subscribers outside the process
+      pub_.publish(m);
+    bus_->drain();
   }
-  // Publishes what is held once enough subscribers are connected; true when open.
+  // Publishes what is held once enough subscribers are connected; true when open. The
+  // in-process subscribers count as one link, as roscpp counts one per process.
   bool flush() {
-    if (!open_ && static_cast<int>(pub_.getNumSubscribers()) >= min_) {
+    if (!open_ && subscribers() >= static_cast<uint32_t>(min_)) {
       open_ = true;
       std::deque<boost::shared_ptr<M>> held;
       held.swap(held_);
       for (const auto& m : held)
-        publish(m);  // with the chain's callbacks run after each
+        publish(m);  // with the in-process callbacks run after each
     }
     return open_;
   }
   bool open() const { return open_; }
   size_t held() const { return held_.size(); }
-  std::string topic() const { return pub_.getTopic(); }
+  std::string topic() const { return topic_; }
   int minSubscribers() const { return min_; }
-  uint32_t subscribers() const { return pub_.getNumSubscribers(); }
+  uint32_t subscribers() const {
+    return pub_.getNumSubscribers() + (bus_ && bus_->subscribers(topic_) > 0 ? 1 : 0);
+  }
 
  private:
   ros::Publisher pub_;
   int min_ = 0;
+  std::string topic_;
+  InProcessBus* bus_ = nullptr;
   bool open_ = false;
   std::deque<boost::shared_ptr<M>> held_;
 };

@@ -37,7 +37,7 @@ class NavErrorMonitorNode : public SuiteNode {
   StepQueue<fai::NavigationSolution> nav_q_;
   StepQueue<VehicleTruth> course_truth_q_;
   StepQueue<PlatformState> course_platform_q_;
-  std::vector<ros::Subscriber> subs_;
+  std::vector<StepInput> subs_;
   bool shutdown_requested_ = false;
   bool course_busy_ = false;
   ros::WallTime finished_wall_;

@@ -27,7 +27,7 @@ class NavigationComputerNode : public SuiteNode {
   bool known_course_;
   StepQueue<CorrectionMoments> moments_q_;
   StepQueue<PlatformCourse> course_q_;
-  ros::Subscriber moments_sub_, course_sub_;
+  StepInput moments_sub_, course_sub_;
   GatedPublisher<msg::NavigationSolution> solution_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   int64_t published_ = -1;

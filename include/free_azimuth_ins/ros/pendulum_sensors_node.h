@@ -23,7 +23,7 @@ class PendulumSensorsNode : public SuiteNode {
   PendulumSensors pendulums_;
   StepQueue<VehicleTruth> truth_q_;
   StepQueue<PlatformState> platform_q_;
-  ros::Subscriber truth_sub_, platform_sub_;
+  StepInput truth_sub_, platform_sub_;
   GatedPublisher<msg::PendulumAngles> angles_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::JointState> joints_pub_;
   int64_t k_ = 0, joint_stride_ = 1;

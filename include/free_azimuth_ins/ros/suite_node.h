@@ -101,16 +101,16 @@ class SuiteNode {
   void fatal(const std::string& why);
   void progressed(int64_t step);
   // Describes whether a topic still has publishers, for stall messages.
-  static std::string publisherNote(const ros::Subscriber& s);
+  static std::string publisherNote(const StepInput& s);
+  static std::string publisherNote(const ros::Subscriber& s) { return publisherNote(StepInput(s)); }
   // Extra key/values for /diagnostics.
   virtual void addDiagnostics(diagnostic_msgs::DiagnosticStatus* /*status*/) const {}
   // Subscribes `topic` into `q`: each message is checked (finite, next in sequence) and pushed,
   // then `then` runs; a rejected message is counted and dropped, a gap stops the node.
   template <class Msg, class T>
-  ros::Subscriber subscribeSteps(const std::string& topic, StepQueue<T>* q, int queue,
-                                 std::function<void()> then) {
-    ros::SubscribeOptions so;
-    so.template init<Msg>(topic, queue, [this, q, then](const typename Msg::ConstPtr& m) {
+  StepInput subscribeSteps(const std::string& topic, StepQueue<T>* q, int queue,
+                           std::function<void()> then) {
+    auto callback = [this, q, then](const typename Msg::ConstPtr& m) {
       const std::lock_guard<std::recursive_mutex> lock(mutex_);
       T value;
       std::string bad, why;
@@ -123,11 +123,20 @@ class SuiteNode {
       if (r != StepQueue<T>::Result::kOk)
         return reject(why);
       then();
-    });
+    };
+    if (bus_) {  // the composed process: in-process delivery (lockstep.h)
+      const std::string resolved = nh_.resolveName(topic);
+      bus_->subscribe(resolved, [callback](const boost::shared_ptr<const void>& p) {
+        callback(boost::static_pointer_cast<const Msg>(p));
+      });
+      return StepInput(resolved, bus_);
+    }
+    ros::SubscribeOptions so;
+    so.template init<Msg>(topic, queue, callback);
     so.callback_queue = data_queue_;  // null: the node handle's queue
     // The loop is a chain of small messages, each waiting for the last: no Nagle delays.
     so.transport_hints = ros::TransportHints().tcpNoDelay();
-    return nh_.subscribe(so);
+    return StepInput(nh_.subscribe(so));
   }
   // Sample steps (every output_interval, and the last).
   bool isSample(int64_t step) const { return samples_.contains(step); }
@@ -148,7 +157,8 @@ class SuiteNode {
   bool composed_ = false;  // all nodes in one process
   // Where the loop's data callbacks run: in the composed process, at once (see lockstep.h).
   ros::CallbackQueueInterface* data_queue_ = nullptr;
-  bool busy_ = false;  // process() is running (re-entry guard)
+  InProcessBus* bus_ = nullptr;  // the composed process's, with immediate_delivery
+  bool busy_ = false;            // process() is running (re-entry guard)
   // Data callbacks may run in roscpp's network thread (separate processes) while timers run in
   // the spinner's: this serialises them. Recursive: in the composed process a node's own
   // outputs can come back to it within one call chain.
@@ -184,7 +194,8 @@ class SuiteNode {
   ros::Publisher diag_pub_;
   ros::WallTimer health_timer_;
   int64_t progress_step_ = -1;
-  ros::WallTime progress_wall_;
+  ros::WallTime progress_wall_;  // when progress_step_ last moved (health timer)
+  int64_t seen_step_ = -1;
   int64_t first_progress_step_ = -1;  // replays: where the pace report starts
   ros::WallTime first_progress_wall_;
   long rejected_ = 0;
