@@ -284,3 +284,47 @@ route:
   const std::string u = errorOf("{model: wgs84}", "{model: wgs84, U: 7.3e-5}");
   EXPECT_NE(u.find("earth.U: 7.3e-05 is invalid"), std::string::npos) << u;
 }
+
+// The seed's sphere-tuned scheme on WGS-84 against a first-order estimate of its error.
+//
+// Derivation (one axis, small angles). On the seed's sphere the attraction j is radial, so at
+// rest the pendulums feel the horizontal part of the centripetal acceleration, U^2 R sin(phi)
+// cos(phi) toward the equator; integrated by 9, 10 (k/H = g/R) it is exactly the change of the
+// Earth-rate component that the platform, free in azimuth, must follow. WGS-84's normal gravity
+// (attraction plus centrifugal) is along the ellipsoid normal by construction, so that part is
+// gone: to the scheme it is a constant horizontal accelerometer error b = U^2 R sin cos, R the
+// sphere it was tuned to. A Schuler loop (tilt e'' + (gamma/R) e = b/R, gamma the normal gravity
+// the pendulums feel) answers with e = (b/gamma)(1 - cos nu t), nu^2 = gamma/R: a north-south
+// position error M e with the peak 2 M b / gamma at t = pi/nu (42 min), 22.1 km at 45 N.
+// Second, the curvature: the platform turns at v_I/R about the horizontal (2.61) where the
+// vertical turns at v/rho (rho = M northward, N eastward, v the ground speed, v_I = v (rho+h)/rho
+// at height h), a rate error delta = v (R - rho - h)/(rho R) and a Schuler oscillation of
+// amplitude rho delta/nu: 202 m along a northward track, 880 m across an eastward one at 250 m/s,
+// 10 km, 45 N. It goes as sin(nu t), zero at the bias term's peak (north) or across it (east,
+// adding (880/22100)^2/2 = 0.08 %), so the peak is the bias term's. Neglected: the change of
+// latitude over the flight (b goes as sin 2 phi: -2 % on the northward leg by the peak), normal
+// gravity's 1.7 arcsec lean at 10 km (0.5 % of b). Hence the 5 % tolerance.
+TEST(Wgs84Scheme, UncompensatedErrorMatchesFirstOrderEstimate) {
+  for (double heading_deg : {0.0, 90.0}) {
+    Scenario s;
+    s.name = "aircraft_wgs84";
+    s.earth = wgs84Earth();
+    s.duration = 7200.0;
+    s.loop_rate = 10.0;  // step polynomials: the same errors as 100 Hz to 1e-9 relative
+    auto& L = s.route.legs;
+    L.lat0 = 45 * kDeg;
+    L.lon0 = 10 * kDeg;
+    L.heading0 = heading_deg * kDeg;
+    L.speed0 = 250.0;
+    L.height0 = 10000.0;
+    L.legs = {greatCircle(7200.0)};
+    const RunResult r = runLoop(s);
+    const double phi = L.lat0, U = s.earth.U, R = s.earth.R;
+    const double b = U * U * R * std::sin(phi) * std::cos(phi);
+    const double gamma = wgs84NormalGravity(phi, L.height0);
+    const double estimate = 2.0 * wgs84MeridianRadius(phi) * b / gamma;
+    EXPECT_NEAR(estimate, 22067.0, 1.0);
+    EXPECT_NEAR(r.max_pos, estimate, 0.05 * estimate) << "heading " << heading_deg;
+    EXPECT_NEAR(r.max_pos_t, M_PI / std::sqrt(gamma / R), 30.0) << "heading " << heading_deg;
+  }
+}
