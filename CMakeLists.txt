@@ -157,7 +157,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # rostests: the node suite, each with its own master (rostest starts one on a free port).
   find_package(rostest REQUIRED)
-  foreach(t suite_composed suite_separate suite_known_course node_faults replay record)
+  foreach(t suite_composed suite_separate suite_known_course node_faults replay record
+      user_block)
     add_rostest(test/rostest/${t}.test)
   endforeach()
   foreach(t ${FAI_GTESTS})

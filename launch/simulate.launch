@@ -1,12 +1,17 @@
 <!-- A scenario through the node suite, in simulated time.
   roslaunch free_azimuth_ins simulate.launch scenario:=<file> [composed:=true] [record:=false]
             [realtime_factor:=0] [output_dir:=<dir>] [record_topics:=[...]] [rviz:=false]
+            [replace:=correction_integrators [law:=standard|damped] [damping_ratio:=0.5]]
   composed: the six nodes' classes in one process (fast), or one process per node.
   realtime_factor: 0 runs as fast as the machine allows; 60 paces a run at 60x for watching.
   output_dir: where nav_error_monitor writes results.csv and summary.yaml ("" : nowhere).
   record: rosbag records every topic needed to replay the run into <output_dir>/run.bag.
   rviz: the viewers of launch/viewers.launch too (the run still ends when it is done; for
-    watching, view.launch paces it and keeps the views up). -->
+    watching, view.launch paces it and keeps the views up).
+  replace: run a user's own block in place of the C++ one (composed:=false only; the lockstep
+    it must speak is doc/block_contract.md): correction_integrators is
+    scripts/correction_integrators.py, with law:=standard (the C++ law, bit-identical) or
+    damped (a proportional term that damps the Schuler oscillation, damping_ratio zeta). -->
 <launch>
   <arg name="scenario"/>
   <arg name="composed" default="true"/>
@@ -23,6 +28,18 @@
   <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
   <arg name="required" default="true"/>
   <arg name="rviz" default="false"/>
+  <arg name="replace" default=""/>
+  <arg name="law" default="standard"/>
+  <arg name="damping_ratio" default="0.5"/>
+  <!-- Bad values stop roslaunch before anything starts, with the reason as the message. -->
+  <arg if="$(eval replace not in ('', 'correction_integrators'))" name="bad_replace"
+       value="$(eval {}['replace:=' + replace + ': no such block (replaceable: correction_integrators)'])"/>
+  <arg if="$(eval law not in ('standard', 'damped'))" name="bad_law"
+       value="$(eval {}['law:=' + law + ': standard or damped'])"/>
+  <group if="$(arg composed)">
+    <arg if="$(eval replace != '')" name="bad_composed"
+         value="$(eval {}['replace:=' + replace + ' needs composed:=false (one process per node)'])"/>
+  </group>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/free_azimuth_ins/scenario" value="$(arg scenario_path)"/>
@@ -39,8 +56,13 @@
           output="screen" required="$(arg required)"/>
     <node pkg="free_azimuth_ins" type="navigation_computer" name="navigation_computer"
           output="screen"/>
-    <node pkg="free_azimuth_ins" type="correction_integrators" name="correction_integrators"
-          output="screen"/>
+    <node unless="$(eval replace == 'correction_integrators')" pkg="free_azimuth_ins"
+          type="correction_integrators" name="correction_integrators" output="screen"/>
+    <node if="$(eval replace == 'correction_integrators')" pkg="free_azimuth_ins"
+          type="correction_integrators.py" name="correction_integrators" output="screen">
+      <param name="law" value="$(arg law)"/>
+      <param name="damping_ratio" value="$(arg damping_ratio)" type="double"/>
+    </node>
     <node pkg="free_azimuth_ins" type="pendulum_sensors" name="pendulum_sensors" output="screen"/>
     <node pkg="free_azimuth_ins" type="gyro_platform" name="gyro_platform" output="screen"/>
     <node pkg="free_azimuth_ins" type="vehicle_motion" name="vehicle_motion" output="screen"/>

@@ -1,5 +1,6 @@
 // simulate_library <scenario.yaml> --output <dir> [--quiet]   (rosrun ... simulate --library)
 // simulate_library <scenario.yaml> --check                      (validate only)
+// simulate_library <scenario.yaml> --setup   (validate; print the blocks' constants, exactly)
 // Headless batch run through the library's loop: writes <dir>/results.csv and summary.yaml.
 #include <atomic>
 #include <csignal>
@@ -21,15 +22,16 @@ void onSignal(int) {
 int usage() {
   std::fprintf(stderr,
                "usage: simulate_library <scenario.yaml> --output <dir> [--quiet]\n"
-               "       simulate_library <scenario.yaml> --check\n"
-               "  the ROS-free library loop (no roscore needed); --check only validates\n");
+               "       simulate_library <scenario.yaml> --check | --setup\n"
+               "  the ROS-free library loop (no roscore needed); --check only validates;\n"
+               "  --setup also prints the constants a block of the scheme needs\n");
   return 2;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, out_dir;
-  bool quiet = false, check = false;
+  bool quiet = false, check = false, setup = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--output" && i + 1 < argc) {
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
     } else if (a == "--library") {
     } else if (a == "--check") {
       check = true;
+    } else if (a == "--setup") {
+      check = setup = true;
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "-h" || a == "--help") {
@@ -61,6 +65,19 @@ int main(int argc, char** argv) {
       std::printf("%s: note: %s\n", scenario_path.c_str(), note.c_str());
     if (check) {
       fai::ClosedLoop loop(sc);  // builds every block: validates everything
+      if (setup) {
+        // For a block written elsewhere (scripts/correction_integrators.py): the constants of
+        // makeLoopSetup that need the route (N3, N4 from its initial velocity, (2.45), (2.61)).
+        // %.17g: every double reads back bit for bit.
+        const fai::LoopSetup L = fai::makeLoopSetup(sc);
+        const fai::CorrectionIntegratorsSpec& I = L.integrators;
+        std::printf(
+            "h: %.17g\nlast_step: %lld\nk: %.17g\nN3: %.17g\nN4: %.17g\ngain_error_12: %.17g\n"
+            "gain_error_34: %.17g\nN12_0: %.17g\nN34_0: %.17g\nexchange_order_moments: %d\n",
+            L.h, static_cast<long long>(sc.steps()), I.k, I.N3, I.N4, I.gain_error_12,
+            I.gain_error_34, I.N12_0, I.N34_0, static_cast<int>(I.hand_on));
+        return 0;
+      }
       std::printf("%s: valid (%lld steps)\n", scenario_path.c_str(),
                   static_cast<long long>(sc.steps()));
       return 0;

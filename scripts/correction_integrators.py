@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""correction_integrators in Python: a user's own block in place of the C++ node, speaking the
+lockstep of doc/block_contract.md. roslaunch free_azimuth_ins simulate.launch scenario:=<file>
+composed:=false replace:=correction_integrators [law:=damped] [damping_ratio:=0.5]
+
+~law standard: the C++ block's law (2.35), N12 = k int theta, N34 = -k int psi, integrated
+  exactly over the step from the handed-on angle polynomials with the operations of
+  correction_integrators.cpp in the same order: the run is bit-identical to the C++ one.
+~law damped: N12 = k int theta + c (theta - theta_0), N34 = -(k int psi + c (psi - psi_0)),
+  c = 2 zeta sqrt(k H) (~damping_ratio zeta). The pendulums read theta ~ a/g - phi (phi the
+  platform's tilt), so phi'' + (c/H) phi' + (g/R) phi = (c/(H g)) a': the Schuler oscillation
+  (w_s = sqrt(g/R), 84 min) decays as exp(-zeta w_s t). The price is Schuler's condition: a
+  changing horizontal acceleration (a turn; the Earth's centripetal term turning in the platform's
+  axes at the Foucault rate) now tilts the platform, by 2 zeta a'/(g w_s). theta_0, psi_0 (step
+  0) make the moments start as the standard law's: no kick at t = 0.
+N3, N4 (2.45), (2.61) need the route's initial velocity, which only the library's route model
+knows (legs are integrated, tracks smoothed): `simulate_library <scenario> --setup` prints them
+(%.17g: exact). h, the last step, the sample stride and k come from the YAML, checked against it.
+"""
+import math
+import re
+import subprocess
+import sys
+import threading
+import time
+
+import rospy
+import yaml
+from free_azimuth_ins.msg import CorrectionMoments, PendulumAngles
+
+NAME = "correction_integrators"
+
+
+class ConfigError(Exception):
+    pass
+
+
+def num(v, key, lo=-math.inf, hi=math.inf):
+    try:
+        x = float(v)  # PyYAML reads 1e-3 (no dot) as a string
+    except (TypeError, ValueError):
+        raise ConfigError("%s: %r is not a number" % (key, v))
+    if not lo <= x <= hi:
+        raise ConfigError("%s: %r is outside [%g, %g]" % (key, v, lo, hi))
+    return x
+
+
+def llround(x):  # C's llround (x >= 0): half away from zero
+    return int(math.floor(x + 0.5))
+
+
+def stamp(t):  # as roscpp's ros::Time(double): whole seconds, rounded nanoseconds
+    s = math.floor(t)
+    ns = llround((t - s) * 1e9)
+    return rospy.Time(int(s) + ns // 1000000000, ns % 1000000000)
+
+
+def load(path, law, zeta):
+    from catkin.find_in_workspaces import find_in_workspaces
+    exe = (find_in_workspaces(["libexec"], project="free_azimuth_ins", path="simulate_library",
+                              first_match_only=True) or ["simulate_library"])[0]
+    # The library's loader first: it validates the whole file, naming the line and the key.
+    r = subprocess.run([exe, path, "--setup"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True)
+    if r.returncode != 0:
+        raise ConfigError("%s (%s --setup: exit status %d)" % (r.stdout.strip(), exe, r.returncode))
+    lib = dict(re.findall(r"^(\w+): (\S+)$", r.stdout, re.M))
+    with open(path) as f:
+        doc = yaml.safe_load(f)
+    if doc.get("exchange_order", 3) != 3:
+        raise ConfigError("exchange_order: %r: this block hands on its full step polynomial (3) "
+                          "only; use the C++ block" % doc["exchange_order"])
+    rate = num(doc.get("loop_rate", 100.0), "loop_rate")
+    sch, earth = doc.get("scheme") or {}, doc.get("earth") or {}
+    H, g, k = num(sch.get("H", 1.0), "scheme.H"), sch.get("g", "auto"), sch.get("k", "auto")
+    g = num(earth.get("j", 9.81), "earth.j") if g == "auto" else num(g, "scheme.g")
+    k = H * g / num(earth.get("R", 6371000.0), "earth.R") if k == "auto" else num(k, "scheme.k")
+    e = sch.get("integrators") or {}
+    c = dict(h=1.0 / rate, last=llround(num(doc["duration"], "duration") * rate), k=k,
+             stride=max(1, llround(num(doc.get("output_interval", 1.0), "output_interval") * rate)),
+             s12=k * (1.0 + num(e.get("gain_error_12", 0.0), "gain_error_12")),
+             s34=-k * (1.0 + num(e.get("gain_error_34", 0.0), "gain_error_34")),
+             c=2.0 * zeta * math.sqrt(k * H) if law == "damped" else 0.0)
+    for key, name in (("h", "h"), ("last", "last_step"), ("k", "k")):  # the same reading
+        if c[key] != float(lib[name]):
+            raise ConfigError("%s: %r here, %s in the library" % (key, c[key], lib[name]))
+    c.update({n: float(lib[n]) for n in ("N12_0", "N34_0", "N3", "N4")})
+    return c
+
+
+class Block:
+    def __init__(self, c, startup_timeout):
+        self.c, self.k, self.N12, self.N34 = c, 0, c["N12_0"], c["N34_0"]
+        self.rejected, self.failed, self.lock = 0, False, threading.Lock()
+        rec = int(rospy.get_param("/free_azimuth_ins/recording", False))
+        recorded = rospy.get_param("/free_azimuth_ins/recorded_topics", [])
+        queue = 0 if rec else 100000  # 0: unbounded, as the C++ nodes when recorded
+        gates = [(rospy.Publisher(t, CorrectionMoments, queue_size=queue, tcp_nodelay=True),
+                  int(num(rospy.get_param("~" + param, n + (
+                      rec if not recorded or "/" + t in recorded else 0)), "~" + param, 0, 100)))
+                 for t, n, param in (("integrators/moments", 2, "moments_subscribers"),
+                                     ("integrators/moments_sample", 1, "sample_subscribers"))]
+        (self.pub, _), (self.sample_pub, _) = gates
+        # Gate: subscribe to the input only once the outputs have their subscribers, so that
+        # nothing goes out before they listen (pendulum_sensors holds its angles meanwhile).
+        end = time.time() + startup_timeout
+        while any(p.get_num_connections() < n for p, n in gates) and not rospy.is_shutdown():
+            if time.time() > end:
+                return self.fatal("subscribers missing after %g s: %s" % (
+                    startup_timeout, ", ".join("%s %d of %d" % (
+                        p.resolved_name, p.get_num_connections(), n) for p, n in gates)))
+            time.sleep(0.005)
+        rospy.Subscriber("pendulums/angles", PendulumAngles, self.on_angles, queue_size=None,
+                         tcp_nodelay=True)
+
+    def on_angles(self, m):
+        with self.lock:
+            c, a, k = self.c, m.angles.c, self.k
+            if self.failed:
+                return
+            if m.step > c["last"] or m.step < k:
+                return self.reject("step %d on pendulums/angles after step %d" % (m.step, k - 1))
+            if m.step != k:
+                return self.fatal("message gap on pendulums/angles: expected step %d, got step %d "
+                                  "(a message was lost)" % (k, m.step))
+            if m.angles.dim != 2 or not all(map(math.isfinite, list(a) + [m.t])):
+                return self.reject("non-finite or malformed angles in step %d" % k)
+            if k == 0:
+                self.theta0, self.psi0 = a[0], a[1]
+            p = [0.0] * 15  # (2.35): correction_integrators.cpp's operations, in its order
+            p[0], p[1] = self.N12, self.N34
+            for j in range(4):
+                f = c["h"] / (j + 1)
+                p[3 * j + 3], p[3 * j + 4] = a[3 * j] * c["s12"] * f, a[3 * j + 1] * c["s34"] * f
+            self.N12 = (((p[12] + p[9]) + p[6]) + p[3]) + p[0]  # the value at s = 1 (Horner)
+            self.N34 = (((p[13] + p[10]) + p[7]) + p[4]) + p[1]
+            if c["c"]:  # damped: the proportional term, over the step too
+                for j in range(5):
+                    p[3 * j] += c["c"] * (a[3 * j] - (self.theta0 if j == 0 else 0.0))
+                    p[3 * j + 1] -= c["c"] * (a[3 * j + 1] - (self.psi0 if j == 0 else 0.0))
+            out = CorrectionMoments(step=k, t=m.t, h=c["h"], N12=p[0], N34=p[1], N3=c["N3"],
+                                    N4=c["N4"], N56=0.0)
+            out.header.stamp = stamp(m.t)
+            out.moments.h, out.moments.dim, out.moments.c = c["h"], 2, p
+            self.pub.publish(out)
+            if k % c["stride"] == 0 or k == c["last"]:
+                self.sample_pub.publish(out)
+            self.k += 1
+
+    def reject(self, why):  # (a /diagnostics status, as the C++ nodes', is optional)
+        self.rejected = self.rejected + 1
+        rospy.logwarn_throttle(1.0, "%s: rejected a message: %s (%d so far)", NAME, why,
+                               self.rejected)
+
+    def fatal(self, why):
+        self.failed = True
+        rospy.logfatal("%s: %s; stopping", NAME, why)
+        rospy.signal_shutdown(why)
+
+
+def main():
+    rospy.init_node(NAME)
+    try:
+        law = rospy.get_param("~law", "standard")
+        if law not in ("standard", "damped"):
+            raise ConfigError("~law: %r: standard or damped" % law)
+        zeta = num(rospy.get_param("~damping_ratio", 0.5), "~damping_ratio", 0.0, 10.0)
+        timeout = num(rospy.get_param("~startup_timeout", 60.0), "~startup_timeout", 0.1, 3600)
+        for p in rospy.get_param_names():
+            if p.startswith(rospy.get_name() + "/") and p.split("/")[-1] not in (
+                    "law", "damping_ratio", "startup_timeout", "moments_subscribers",
+                    "sample_subscribers"):
+                rospy.logwarn("%s: unknown parameter %s (ignored)", NAME, p)
+        if not rospy.has_param("/free_azimuth_ins/scenario"):
+            raise ConfigError("/free_azimuth_ins/scenario (the scenario file) is not set")
+        c = load(rospy.get_param("/free_azimuth_ins/scenario"), law, zeta)
+        rospy.loginfo("%s (rospy, law %s): k = %.6g N m/(rad s), c = %.6g N m/rad, N3 = %.6g "
+                      "N m, N4 = %.6g N m", NAME, law, c["k"], c["c"], c["N3"], c["N4"])
+        block = Block(c, timeout)
+    except (ConfigError, KeyError, OSError, AttributeError, yaml.YAMLError) as e:
+        rospy.logfatal("%s: bad configuration: %s", NAME, e)
+        return 2
+    rospy.spin()
+    return 1 if block.failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
