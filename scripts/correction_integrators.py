@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """correction_integrators in Python: a user's own block in place of the C++ node, speaking the
-lockstep of doc/block_contract.md. roslaunch free_azimuth_ins simulate.launch scenario:=<file>
+lockstep of README.md, "The block contract". roslaunch free_azimuth_ins simulate.launch scenario:=<file>
 composed:=false replace:=correction_integrators [law:=damped] [damping_ratio:=0.5]
 
 ~law standard: the C++ block's law (2.35), N12 = k int theta, N34 = -k int psi, integrated

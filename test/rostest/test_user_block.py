@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Rostest: a user's own block (scripts/correction_integrators.py, rospy) in place of the C++
-correction_integrators, speaking the lockstep of doc/block_contract.md.
+correction_integrators, speaking the lockstep of README.md, "The block contract".
 
 user_block.test runs the separate suite on test/fixtures/user_block_ship.yaml (601 steps) with
 replace:=correction_integrators (law standard). This node subscribes to the block's two outputs
@@ -206,7 +206,7 @@ class UserBlockTest(unittest.TestCase):
         # What it costs: the damped platform no longer ignores a changing horizontal
         # acceleration. The Earth's centripetal term (W^2 R cos(lat) sin(lat) horizontally)
         # turns at the Foucault rate W sin(lat) in the free-azimuth platform's axes, a steady
-        # a' that tilts it by 2 zeta a' / (g w_s) (doc/block_contract.md); the ship's Coriolis
+        # a' that tilts it by 2 zeta a' / (g w_s) (README.md, "The block contract"); the ship's Coriolis
         # acceleration adds a few percent: 15 %.
         W, lat = 7.292115e-5, math.radians(45.0)
         a_rate = W * W * 6371000.0 * math.cos(lat) * math.sin(lat) * W * math.sin(lat)
