@@ -519,54 +519,56 @@ class Runs(Case):
         self.assertEqual(read_summary(os.path.join(out, "summary.yaml")).get("interrupted"),
                          "false")
 
-    def stop_and_check(self, sig, times=1, extra=()):
-        """A paced run of long_ship, `sig` sent `times` once it is running: (rc, output, out)."""
-        out = self.path("run")
-        p, log, token = self.start(out, LONG, "--realtime-factor", "100", *extra)
-        self.assertTrue(wait_until(lambda: len(results_rows(out)) >= 3 or p.poll() is not None,
-                                   60), self.output(log))
-        self.assertIsNone(p.poll(), self.output(log))
-        before = token_pids(token)
-        self.assertGreaterEqual(len(before), 4, before)  # simulate, roslaunch, master, suite
-        for i in range(times):
-            p.send_signal(sig)
-            time.sleep(0.05 if i + 1 < times else 0)
-        rc = None
-        if sig != signal.SIGKILL:
-            rc = p.wait(timeout=30)
-        else:
-            p.wait()
-        # Everything the run started goes within seconds (roslaunch stops each node with
-        # SIGINT and waits for it; about 3 s here).
-        self.assertTrue(wait_until(lambda: not token_pids(token), 15),
-                        "still running: %s" % token_pids(token))
-        return rc, self.output(log), out
-
-    def test_sigterm_stops_everything(self):
-        rc, text, out = self.stop_and_check(signal.SIGTERM)
-        self.assertEqual(rc, 1, text)
-        self.assertIn("simulate: SIGTERM: stopping the run", text)
-        self.assertNotIn("Traceback", text)
-        s = read_summary(os.path.join(out, "summary.yaml"))
-        self.assertEqual(s.get("interrupted"), "true", s)
-
-    def test_sigkill_stops_everything(self):
-        rc, text, out = self.stop_and_check(signal.SIGKILL, extra=("--record",))
-        s = read_summary(os.path.join(out, "summary.yaml"))
-        self.assertEqual(s.get("interrupted"), "true", s)
-        import rosbag  # the recorder was stopped as on Ctrl-C: its bag is closed, indexed
-        with rosbag.Bag(os.path.join(out, "run.bag")) as bag:
-            self.assertGreater(bag.get_message_count("/nav/solution"), 100)
-        # Nothing stuck: the lock went with the run's processes.
-        r = run([PY, SIMULATE, SHORT, "--output", out, "--library", "--quiet"], timeout=30)
-        self.assertEqual(r.rc, 0, r)
-
-    def test_second_sigint_stops_at_once(self):
-        rc, text, _ = self.stop_and_check(signal.SIGINT, times=2)
-        self.assertEqual(rc, 130, text)
-        self.assertIn("simulate: interrupted twice: the run's processes were stopped at once",
-                      text)
-        self.assertNotIn("Traceback", text)
+    def test_signals_stop_everything(self):
+        """SIGTERM, SIGKILL (the run recorded) and SIGINT twice, each to a paced run of
+        long_ship (36 s at 100x), the three side by side: within seconds no process of a run is
+        left; summary.yaml says interrupted."""
+        cases = {"SIGTERM": (signal.SIGTERM, 1, []), "SIGKILL": (signal.SIGKILL, 1, ["--record"]),
+                 "SIGINT twice": (signal.SIGINT, 2, [])}
+        runs = {}
+        for name, (_, _, extra) in cases.items():
+            out = self.path(name.replace(" ", "_"))
+            runs[name] = (out,) + self.start(out, LONG, "--realtime-factor", "100", *extra)
+        for name, (out, p, log, token) in runs.items():
+            self.assertTrue(wait_until(lambda: len(results_rows(out)) >= 3 or
+                                       p.poll() is not None, 60), self.output(log))
+            self.assertIsNone(p.poll(), self.output(log))
+            # simulate, roslaunch, the master, rosout, the suite (and the recorder).
+            self.assertGreaterEqual(len(token_pids(token)), 5, name)
+        for name, (sig, times, _) in cases.items():
+            p = runs[name][1]
+            for i in range(times):
+                p.send_signal(sig)
+                if i + 1 < times:
+                    time.sleep(0.05)
+        for name, (out, p, log, token) in runs.items():
+            with self.subTest(signal=name):
+                rc = p.wait(timeout=30)
+                # Everything the run started goes within seconds (roslaunch stops each node
+                # with SIGINT and waits for it: 3-4 s here).
+                self.assertTrue(wait_until(lambda: not token_pids(token), 15),
+                                "still running: %s" % token_pids(token))
+                text = self.output(log)
+                self.assertNotIn("Traceback", text)
+                summary = read_summary(os.path.join(out, "summary.yaml"))
+                if name == "SIGTERM":
+                    self.assertEqual(rc, 1, text)
+                    self.assertIn("simulate: SIGTERM: stopping the run", text)
+                    self.assertEqual(summary.get("interrupted"), "true", summary)
+                elif name == "SIGKILL":
+                    self.assertEqual(rc, -signal.SIGKILL, text)
+                    self.assertEqual(summary.get("interrupted"), "true", summary)
+                    import rosbag  # the recorder stopped as on Ctrl-C: its bag is closed
+                    with rosbag.Bag(os.path.join(out, "run.bag")) as bag:
+                        self.assertGreater(bag.get_message_count("/nav/solution"), 100)
+                    # Nothing stuck: the lock went with the run's processes.
+                    r = run([PY, SIMULATE, SHORT, "--output", out, "--library", "--quiet"],
+                            timeout=30)
+                    self.assertEqual(r.rc, 0, r)
+                else:
+                    self.assertEqual(rc, 130, text)
+                    self.assertIn("simulate: interrupted twice: the run's processes were "
+                                  "stopped at once", text)
 
     def test_failing_required_node(self):
         # The recorder cannot write its bag (a directory is in the way): it stops at start-up,
@@ -684,6 +686,11 @@ class Replay(Case):
         self.assertIn("`rosbag reindex %s` repairs the file" % cut, r2.err)
         with open(a) as fa, open(b) as fb:
             self.assertEqual(fa.read(), fb.read())
+        # report.py says how to repair it.
+        r3 = run([PY, os.path.join(ROOT, "scripts", "report.py"), cut, "--output",
+                  self.path("report")], timeout=60)
+        self.assertRefused(r3, "report.py on an unindexed bag", "%s is not indexed" % cut,
+                           "`rosbag reindex %s`" % cut, bound=60)
 
     def test_killed_writer_bag(self):
         # A writer killed mid-chunk (SIGKILL): the last chunk is cut off. bag_to_track reads

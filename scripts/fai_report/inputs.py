@@ -164,6 +164,11 @@ def load_bag(path):
         raise ReportError("%s: not a regular file" % path)
     try:
         bag = rosbag.Bag(path, "r")
+    except rosbag.ROSBagUnindexedException:  # its recorder was killed before closing it
+        base = path[:-4] if path.endswith(".bag") else path
+        raise ReportError("%s is not indexed: its recorder stopped without closing it (killed?)."
+                          " Repair it with `rosbag reindex %s` (it keeps the original as "
+                          "%s.orig.bag), then run the report again" % (path, path, base))
     except Exception as e:  # ROSBagException, ROSBagFormatException, OSError, ...
         raise ReportError("%s: cannot read as a rosbag (%s)"
                           % (path, str(e).strip() or type(e).__name__))
