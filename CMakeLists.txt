@@ -145,6 +145,7 @@ if(CATKIN_ENABLE_TESTING)
     test_scenario_yaml
     test_track_file
     test_wgs84
+    test_random_errors
   )
   # Python unit tests (URDF, report tool), with JUnit results for catkin_test_results.
   foreach(t test_urdf test_report test_bag_to_track test_modes test_script_inputs)

@@ -11,6 +11,11 @@ output_interval: 10        # s, >= one loop step: rows of results.csv (and recor
 exchange_order: 3          # 3 (default): step polynomials; 1: first-order hold; 0: zero-order
                            #   hold of every signal handed on (for studying the loop's error)
 exchange_moments_only: false  # true: apply exchange_order 0/1 to the correction moments only
+random:                    # which member of a Monte Carlo campaign (scripts/campaign) this is
+  seed: 0                  # integer >= 0: the campaign's seed
+  run: 0                   # integer >= 0: the run index; every instrument's noise stream is
+                           #   fixed by (seed, run, instrument), so a run is reproducible and
+                           #   the same in every mode; simulate_library --seed/--run override
 
 earth:
   model: sphere            # sphere (default): the truth moves over the seed's sphere S with a
@@ -40,11 +45,27 @@ scheme:
     period: 1.0            # s, > 0: natural period (second_order only)
     damping: 0.7           # [0, 10]: damping ratio (second_order only)
     bias_deg: [0.0, 0.0]   # deg, |.| <= 5.7: pick-off errors of pendulums 7 and 8
+    random:                # random pick-off errors of pendulums 7, 8, added where bias_deg
+                           #   is; all >= 0, default 0; [pendulum 7, pendulum 8]
+      bias_sigma_arcsec: [0.0, 0.0]   # arcsec: random constant bias per run (1 sigma)
+      white_arcsec_rt_hz: [0.0, 0.0]  # arcsec/sqrt(Hz): white noise density q (the angle's
+                                      #   step mean has variance q^2/h)
+      gm_sigma_arcsec: [0.0, 0.0]     # arcsec: first-order Gauss-Markov, steady sigma
+      gm_tau_s: [60.0, 60.0]          # s, > 0: its correlation time
   gyro:
     drift_deg_h: [0.0, 0.0, 0.0]  # deg/h: platform drift about x, y, z (gyro drift; z breaks
                                   #   "free in azimuth")
     initial_precession_error_deg: [0.0, 0.0, 0.0]  # deg, |.| <= 57: delta, gamma, epsilon - 90
     gimbal_lock_warning_deg: 10.0  # deg, [0, 90]: warn when the middle gimbal is this near 90
+    random:                # random platform drift about x, y, z, added where drift_deg_h
+                           #   is; all >= 0, default 0; [x, y, z]
+      drift_sigma_deg_h: [0.0, 0.0, 0.0]       # deg/h: random constant drift per run (1 sigma)
+      arw_deg_rt_h: [0.0, 0.0, 0.0]            # deg/sqrt(h): angle random walk N (the angle's
+                                               #   variance grows as N^2 t)
+      bias_instability_deg_h: [0.0, 0.0, 0.0]  # deg/h: first-order Gauss-Markov, steady sigma
+      bias_instability_tau_s: [3600, 3600, 3600]  # s, > 0: its correlation time
+      rrw_deg_h_rt_h: [0.0, 0.0, 0.0]          # deg/h/sqrt(h): rate random walk K (the drift's
+                                               #   variance grows as K^2 t)
     stabilisation:         # power stabilisation: gimbal motors driven from the pick-offs
       enabled: true        # true / false (false: gyroscopic stabilisation only)
       kp: 10.0             # N m/rad, > 0: motor torque per radian of pick-off angle
@@ -56,6 +77,11 @@ scheme:
   integrators:
     gain_error_12: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 9
     gain_error_34: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 10
+    random:                # random constants per run (1 sigma), default 0
+      scale_factor_sigma_ppm: [0.0, 0.0]  # ppm, [0, 1e5]: scale factor of integrators 9, 10
+                                          #   (added to gain_error_12/34)
+      moment_sigma_ppm: [0.0, 0.0]        # ppm, [0, 1e5]: relative error of the constant
+                                          #   moments N3, N4 of devices 13, 14
 
 route:
   type: legs               # legs | samples | track_file
@@ -128,6 +154,12 @@ initial:
   velocity_error: [0.0, 0.0]  # m/s (east, north): error of the velocity used for N3, N4
   moments: general            # general: (2.61) from the believed velocity; at_rest: (2.62);
                               #   none: N3 = N4 = 0
+  random:                     # random start errors per run (1 sigma), added to the above;
+                              #   all >= 0, default 0
+    tilt_sigma_arcsec: [0.0, 0.0]  # arcsec, <= 3600: true tilt about the platform's x, y
+    azimuth_sigma_arcmin: 0.0      # arcmin, <= 600: alignment (believed minus true azimuth)
+    position_sigma_m: [0.0, 0.0]   # m (east, north), <= 1e5: believed minus true position
+    velocity_sigma: [0.0, 0.0]     # m/s (east, north), <= 100: velocity used for N3, N4
 
 navigation:
   form: direction_cosine      # direction_cosine (singularity-free) | seed ((2.56), reports the

@@ -1,10 +1,14 @@
 // simulate_library <scenario.yaml> --output <dir> [--quiet]   (rosrun ... simulate --library)
 // simulate_library <scenario.yaml> --check                      (validate only)
 // simulate_library <scenario.yaml> --setup   (validate; print the blocks' constants, exactly)
+// simulate_library <scenario.yaml> --output <dir> --run K --seed S   (a campaign's member K:
+//   overrides the scenario's random: {seed, run})
 // Headless batch run through the library's loop: writes <dir>/results.csv and summary.yaml.
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -21,7 +25,8 @@ void onSignal(int) {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: simulate_library <scenario.yaml> --output <dir> [--quiet]\n"
+               "usage: simulate_library <scenario.yaml> --output <dir> [--quiet] [--run K] "
+               "[--seed S]\n"
                "       simulate_library <scenario.yaml> --check | --setup\n"
                "  the ROS-free library loop (no roscore needed); --check only validates;\n"
                "  --setup also prints the constants a block of the scheme needs\n");
@@ -31,11 +36,27 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::string scenario_path, out_dir;
+  long long run = -1, seed = -1;  // -1: the scenario's random: {seed, run}
+  auto count = [](const char* opt, const char* text, long long* out) {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(text, &end, 10);
+    if (*text == '\0' || *end != '\0' || errno != 0 || v < 0) {
+      std::fprintf(stderr, "simulate: %s '%s' is invalid (must be an integer >= 0)\n", opt, text);
+      return false;
+    }
+    *out = v;
+    return true;
+  };
   bool quiet = false, check = false, setup = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--output" && i + 1 < argc) {
       out_dir = argv[++i];
+    } else if ((a == "--run" || a == "--seed") && i + 1 < argc) {
+      if (!count(a.c_str(), argv[i + 1], a == "--run" ? &run : &seed))
+        return 2;
+      ++i;
     } else if (a == "--library") {
     } else if (a == "--check") {
       check = true;
@@ -60,7 +81,11 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
-    const fai::Scenario sc = fai::loadScenarioFile(scenario_path);
+    fai::Scenario sc = fai::loadScenarioFile(scenario_path);
+    if (run >= 0)
+      sc.random.run = static_cast<uint64_t>(run);
+    if (seed >= 0)
+      sc.random.seed = static_cast<uint64_t>(seed);
     for (const std::string& note : sc.notes)  // e.g. a track file's layout and repairs
       std::printf("%s: note: %s\n", scenario_path.c_str(), note.c_str());
     if (check) {

@@ -10,6 +10,7 @@
 #include "free_azimuth_ins/routes/leg_route.h"
 #include "free_azimuth_ins/routes/sampled_route.h"
 #include "free_azimuth_ins/routes/wgs84_route.h"
+#include "free_azimuth_ins/scheme/correction_integrators.h"
 #include "free_azimuth_ins/scheme/exchange.h"
 #include "free_azimuth_ins/scheme/gyro_platform.h"
 #include "free_azimuth_ins/scheme/navigation_computer.h"
@@ -36,6 +37,12 @@ struct InitialConditions {
   // How devices 13, 14 are set: (2.61) from the believed velocity, (2.62) as if at rest, or 0.
   enum class Moments { kGeneral, kAtRest, kNone };
   Moments moments = Moments::kGeneral;
+  // Random start errors (1 sigma, independent), drawn per run from the stream of (random,
+  // kStart) by makeLoopSetup and added to the errors above.
+  double tilt_sigma[2] = {0.0, 0.0};      // rad, about the platform's x, y
+  double azimuth_sigma = 0.0;             // rad
+  double position_sigma[2] = {0.0, 0.0};  // m (east, north)
+  double velocity_sigma[2] = {0.0, 0.0};  // m/s (east, north)
 };
 
 struct Scenario {
@@ -56,6 +63,8 @@ struct Scenario {
   GyroPlatformSpec gyro;  // gyro.H is set from H
   double integrator_gain_error_12 = 0.0;
   double integrator_gain_error_34 = 0.0;
+  IntegratorRandomSpec integrator_random;  // random errors of 9, 10, 13, 14
+  RandomSeed random;  // campaign seed and run index: the noise streams (math/random.h)
   RouteConfig route;
   InitialConditions initial;
   NavForm nav_form = NavForm::kDirectionCosine;

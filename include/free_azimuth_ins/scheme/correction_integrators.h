@@ -5,9 +5,11 @@
 // for a platform that stays normal to S, (2.61); at rest (2.62). N56 = 0.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "free_azimuth_ins/math/earth.h"
+#include "free_azimuth_ins/math/random.h"
 #include "free_azimuth_ins/scheme/exchange.h"
 #include "free_azimuth_ins/scheme/signals.h"
 
@@ -38,6 +40,19 @@ struct CorrectionIntegratorsSpec {
   ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of the moments (exchange.h)
   void validate(const std::string& prefix) const;
 };
+
+// Random errors of integrators 9, 10 and devices 13, 14, constant over a run: relative
+// scale-factor errors (1 sigma) added to gain_error_12/34 and relative errors (1 sigma) of the
+// constant moments N3, N4, from the streams of (random, kIntegrator9/10, kDevice13/14). Drawn
+// into the spec by makeLoopSetup, so that `simulate_library --setup` shows the values a block
+// written elsewhere must use.
+struct IntegratorRandomSpec {
+  std::array<double, 2> scale_factor_sigma{{0.0, 0.0}};  // integrators 9, 10 (relative)
+  std::array<double, 2> moment_sigma{{0.0, 0.0}};        // devices 13, 14 (relative)
+  void validate(const std::string& prefix) const;
+};
+void drawIntegratorErrors(const IntegratorRandomSpec& r, const RandomSeed& seed,
+                          CorrectionIntegratorsSpec* spec);
 
 class CorrectionIntegrators {
  public:

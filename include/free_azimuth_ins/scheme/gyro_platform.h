@@ -14,8 +14,10 @@
 // momentum along its axis.
 #pragma once
 
+#include <array>
 #include <string>
 
+#include "free_azimuth_ins/math/random.h"
 #include "free_azimuth_ins/scheme/exchange.h"
 #include "free_azimuth_ins/scheme/signals.h"
 
@@ -37,6 +39,11 @@ struct GyroPlatformSpec {
   // Uncompensated platform drift (gyro drift) about x, y, z, rad/s: torques H * drift on the
   // precession axes. A drift about z breaks "free in azimuth".
   Vector3d drift = Vector3d::Zero();
+  // Random drift about x, y, z (math/random.h, rad/s): a constant per run, angle random walk
+  // (white rate), bias instability (Gauss-Markov) and rate random walk; held over each loop
+  // step and added where `drift` enters. Drawn from the streams of (random, kGyroX..Z).
+  std::array<NoiseTerms, 3> noise{};
+  RandomSeed random;
   Vector3d initial_precession_error = Vector3d::Zero();  // delta, gamma, epsilon - pi/2, rad
   double gimbal_lock_warning = 10.0 * M_PI / 180.0;      // warn within this of the lock, rad
   StabilisationSpec stabilisation;
@@ -81,6 +88,9 @@ class GyroPlatform {
   Vector3d integ_;  // integral of the pick-off angles (motor PI state)
   Vector3d omega_ = Vector3d::Zero(), omega_dot_ = Vector3d::Zero(), omega_ddot_ = Vector3d::Zero();
   Vector3d gimbal_ = Vector3d::Zero();
+  std::array<NoiseProcess, 3> noise_;
+  Vector3d noise_rate_ = Vector3d::Zero();  // random drift over the coming step, rad/s
+  void drawNoise();
   Rates last_{};
   bool have_gimbal_ = false;
 };

@@ -9,8 +9,10 @@
 // second-order system about that equilibrium, with a natural period and a damping ratio.
 #pragma once
 
+#include <array>
 #include <string>
 
+#include "free_azimuth_ins/math/random.h"
 #include "free_azimuth_ins/scheme/exchange.h"
 #include "free_azimuth_ins/scheme/signals.h"
 
@@ -26,6 +28,11 @@ struct PendulumSensorsSpec {
   double damping = 0.7;     // damping ratio (second-order only)
   double bias_theta = 0.0;  // instrument error of pendulum 7's pick-off, rad
   double bias_psi = 0.0;    // instrument error of pendulum 8's pick-off, rad
+  // Random pick-off errors of pendulums 7, 8 (math/random.h, rad): a constant per run, white
+  // noise (density rad sqrt(s)) and Gauss-Markov; held over each loop step and added where
+  // bias_theta/psi enter. Drawn from the streams of (random, kPendulum7/8).
+  std::array<NoiseTerms, 2> noise{};
+  RandomSeed random;
   ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of the angles (exchange.h)
   void validate(const std::string& prefix) const;
 };
@@ -45,6 +52,7 @@ class PendulumSensors {
   // Second-order dynamics: angles and rates, started at equilibrium on the first step.
   Eigen::Vector2d angle_ = Eigen::Vector2d::Zero(), rate_ = Eigen::Vector2d::Zero();
   bool started_ = false;
+  std::array<NoiseProcess, 2> noise_;
 };
 
 }  // namespace fai

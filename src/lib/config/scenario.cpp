@@ -38,6 +38,7 @@ void Scenario::validate() const {
   gy.validate("scheme.gyro");
   requireRange("scheme.integrators.gain_error_12", integrator_gain_error_12, -0.5, 0.5);
   requireRange("scheme.integrators.gain_error_34", integrator_gain_error_34, -0.5, 0.5);
+  integrator_random.validate("scheme.integrators.random");
   if (route.kind == RouteConfig::Kind::kLegs)
     route.legs.validate("route");
   else
@@ -84,6 +85,17 @@ void Scenario::validate() const {
   requireRange("initial.position_error_m[1]", initial.position_error_north, -1e6, 1e6);
   requireRange("initial.velocity_error[0]", initial.velocity_error_east, -1e3, 1e3);
   requireRange("initial.velocity_error[1]", initial.velocity_error_north, -1e3, 1e3);
+  {
+    const InitialConditions& c = initial;
+    const std::string r = "initial.random.";
+    requireRange(r + "tilt_sigma_arcsec[0]", c.tilt_sigma[0] * kRadToDeg * 3600.0, 0.0, 3600.0);
+    requireRange(r + "tilt_sigma_arcsec[1]", c.tilt_sigma[1] * kRadToDeg * 3600.0, 0.0, 3600.0);
+    requireRange(r + "azimuth_sigma_arcmin", c.azimuth_sigma * kRadToDeg * 60.0, 0.0, 600.0);
+    requireRange(r + "position_sigma_m[0]", c.position_sigma[0], 0.0, 1e5);
+    requireRange(r + "position_sigma_m[1]", c.position_sigma[1], 0.0, 1e5);
+    requireRange(r + "velocity_sigma[0]", c.velocity_sigma[0], 0.0, 100.0);
+    requireRange(r + "velocity_sigma[1]", c.velocity_sigma[1], 0.0, 100.0);
+  }
   requireAngleRange("navigation.pole_cap_deg", nav_pole_cap, 0.0, 45.0);
   if (nav_substeps < 1 || nav_substeps > 1000)
     throw ConfigError("navigation.substeps", std::to_string(nav_substeps), "must be in [1, 1000]");

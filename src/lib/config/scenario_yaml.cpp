@@ -197,6 +197,53 @@ void readRoute(YamlMap& r, Scenario& sc) {
   r.finish();
 }
 
+// A list of n non-negative-or-not numbers scaled to SI (validated later by the specs).
+std::vector<double> scaledNumbers(YamlMap& m, const std::string& key, size_t n, double scale) {
+  std::vector<double> v = m.numbers(key, n, std::vector<double>(n, 0.0));
+  for (double& x : v)
+    x *= scale;
+  return v;
+}
+
+// scheme.gyro.random: per axis x, y, z, in the units gyro data sheets use.
+void readGyroRandom(YamlMap& m, GyroPlatformSpec& g) {
+  const double deg_h = kDegToRad / 3600.0;  // deg/h -> rad/s
+  const auto c = scaledNumbers(m, "drift_sigma_deg_h", 3, deg_h);
+  const auto arw = scaledNumbers(m, "arw_deg_rt_h", 3, kDegToRad / 60.0);  // -> rad/sqrt(s)
+  const auto bi = scaledNumbers(m, "bias_instability_deg_h", 3, deg_h);
+  const std::vector<double> tau =
+      m.numbers("bias_instability_tau_s", 3, std::vector<double>(3, 3600.0));
+  const auto rrw = scaledNumbers(m, "rrw_deg_h_rt_h", 3, deg_h / 60.0);  // -> rad/s/sqrt(s)
+  for (int i = 0; i < 3; ++i)
+    g.noise[i] = NoiseTerms{c[i], arw[i], bi[i], tau[i], rrw[i]};
+  m.finish();
+}
+
+// scheme.pendulum.random: per pendulum 7, 8, in arcseconds.
+void readPendulumRandom(YamlMap& m, PendulumSensorsSpec& p) {
+  const auto c = scaledNumbers(m, "bias_sigma_arcsec", 2, kArcsecToRad);
+  const auto w = scaledNumbers(m, "white_arcsec_rt_hz", 2, kArcsecToRad);  // -> rad sqrt(s)
+  const auto gm = scaledNumbers(m, "gm_sigma_arcsec", 2, kArcsecToRad);
+  const std::vector<double> tau = m.numbers("gm_tau_s", 2, std::vector<double>(2, 60.0));
+  for (int i = 0; i < 2; ++i)
+    p.noise[i] = NoiseTerms{c[i], w[i], gm[i], tau[i], 0.0};
+  m.finish();
+}
+
+void readInitialRandom(YamlMap& m, InitialConditions& ic) {
+  const auto t = scaledNumbers(m, "tilt_sigma_arcsec", 2, kArcsecToRad);
+  ic.tilt_sigma[0] = t[0];
+  ic.tilt_sigma[1] = t[1];
+  ic.azimuth_sigma = m.number("azimuth_sigma_arcmin", 0.0) * kDegToRad / 60.0;
+  const auto p = scaledNumbers(m, "position_sigma_m", 2, 1.0);
+  ic.position_sigma[0] = p[0];
+  ic.position_sigma[1] = p[1];
+  const auto v = scaledNumbers(m, "velocity_sigma", 2, 1.0);
+  ic.velocity_sigma[0] = v[0];
+  ic.velocity_sigma[1] = v[1];
+  m.finish();
+}
+
 }  // namespace
 
 Scenario loadScenarioText(const std::string& text, const std::string& source) {
@@ -218,6 +265,19 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
           "must be 3 (step polynomials), 1 (first-order hold) or 0 (zero-order hold)");
   }
   sc.exchange_moments_only = top.boolean("exchange_moments_only", false);
+  if (top.has("random")) {  // a member of a Monte Carlo campaign: the noise streams' seed
+    YamlMap r = top.map("random");
+    const long seed = r.integer("seed", 0), run = r.integer("run", 0);
+    if (seed < 0)
+      r.fail("seed", std::to_string(seed), "must be an integer >= 0");
+    if (run < 0)
+      r.fail("run", std::to_string(run), "must be an integer >= 0");
+    sc.random.seed = static_cast<uint64_t>(seed);
+    sc.random.run = static_cast<uint64_t>(run);
+    r.finish();
+  } else {
+    top.node("random");
+  }
   if (top.has("earth")) {
     YamlMap e = top.map("earth");
     if (e.choice("model", {"sphere", "wgs84"}, "sphere") == "wgs84") {
@@ -253,6 +313,12 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
       const std::vector<double> b = p.numbers("bias_deg", 2, {0.0, 0.0});
       sc.pendulum.bias_theta = b[0] * kDegToRad;
       sc.pendulum.bias_psi = b[1] * kDegToRad;
+      if (p.has("random")) {
+        YamlMap pr = p.map("random");
+        readPendulumRandom(pr, sc.pendulum);
+      } else {
+        p.node("random");
+      }
       p.finish();
     } else {
       s.node("pendulum");
@@ -266,6 +332,12 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
       for (int i = 0; i < 3; ++i)
         sc.gyro.initial_precession_error[i] = e[i] * kDegToRad;
       sc.gyro.gimbal_lock_warning = g.number("gimbal_lock_warning_deg", 10.0) * kDegToRad;
+      if (g.has("random")) {
+        YamlMap gr = g.map("random");
+        readGyroRandom(gr, sc.gyro);
+      } else {
+        g.node("random");
+      }
       if (g.has("stabilisation")) {
         YamlMap st = g.map("stabilisation");
         StabilisationSpec& S = sc.gyro.stabilisation;
@@ -288,6 +360,16 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
       YamlMap i = s.map("integrators");
       sc.integrator_gain_error_12 = i.number("gain_error_12", 0.0);
       sc.integrator_gain_error_34 = i.number("gain_error_34", 0.0);
+      if (i.has("random")) {
+        YamlMap ir = i.map("random");
+        const auto sf = scaledNumbers(ir, "scale_factor_sigma_ppm", 2, 1e-6);
+        const auto ms = scaledNumbers(ir, "moment_sigma_ppm", 2, 1e-6);
+        sc.integrator_random.scale_factor_sigma = {sf[0], sf[1]};
+        sc.integrator_random.moment_sigma = {ms[0], ms[1]};
+        ir.finish();
+      } else {
+        i.node("random");
+      }
       i.finish();
     } else {
       s.node("integrators");
@@ -318,6 +400,12 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
     ic.moments = m == "general"   ? InitialConditions::Moments::kGeneral
                  : m == "at_rest" ? InitialConditions::Moments::kAtRest
                                   : InitialConditions::Moments::kNone;
+    if (i.has("random")) {
+      YamlMap ir = i.map("random");
+      readInitialRandom(ir, ic);
+    } else {
+      i.node("random");
+    }
     i.finish();
   } else {
     top.node("initial");

@@ -23,7 +23,22 @@ LoopSetup makeLoopSetup(const Scenario& s) {
     lat0 = g.lat;
     lon0 = g.lon;
   }
-  const InitialConditions& ic = s.initial;
+  // The start's random errors: one stream, drawn in a fixed order (a zero sigma draws nothing).
+  InitialConditions ic = s.initial;
+  {
+    NoiseStream start(s.random, Instrument::kStart);
+    auto add = [&](double sigma, double* x) {
+      if (sigma != 0.0)
+        *x += sigma * start.normal();
+    };
+    add(ic.tilt_sigma[0], &ic.tilt_x);
+    add(ic.tilt_sigma[1], &ic.tilt_y);
+    add(ic.azimuth_sigma, &ic.azimuth_error);
+    add(ic.position_sigma[0], &ic.position_error_east);
+    add(ic.position_sigma[1], &ic.position_error_north);
+    add(ic.velocity_sigma[0], &ic.velocity_error_east);
+    add(ic.velocity_sigma[1], &ic.velocity_error_north);
+  }
   // The true platform: level at the start with its azimuth, then tilted about its own axes.
   // I = E at t = 0.
   const Matrix3d C_PtoE0 =
@@ -51,12 +66,15 @@ LoopSetup makeLoopSetup(const Scenario& s) {
   L.integrators.gain_error_12 = s.integrator_gain_error_12;
   L.integrators.gain_error_34 = s.integrator_gain_error_34;
   L.integrators.hand_on = L.exchange.moments;
+  drawIntegratorErrors(s.integrator_random, s.random, &L.integrators);
   L.gyro = s.gyro;
+  L.gyro.random = s.random;
   L.gyro.H = s.H;
   L.gyro.hand_on = L.exchange.platform;
   L.pendulum = s.pendulum;
   L.pendulum.g = s.schemeG();
   L.pendulum.hand_on = L.exchange.pendulums;
+  L.pendulum.random = s.random;
   L.navigation.form = s.nav_form;
   L.navigation.H = s.H;
   L.navigation.earth = s.earth;

@@ -35,6 +35,26 @@ void CorrectionIntegratorsSpec::validate(const std::string& prefix) const {
   requireFinite(prefix + ".N34_0", N34_0);
 }
 
+void IntegratorRandomSpec::validate(const std::string& prefix) const {
+  for (int i = 0; i < 2; ++i) {
+    const std::string ax = i == 0 ? "[0]" : "[1]";
+    requireRange(prefix + ".scale_factor_sigma_ppm" + ax, scale_factor_sigma[i] * 1e6, 0.0, 1e5);
+    requireRange(prefix + ".moment_sigma_ppm" + ax, moment_sigma[i] * 1e6, 0.0, 1e5);
+  }
+}
+
+void drawIntegratorErrors(const IntegratorRandomSpec& r, const RandomSeed& seed,
+                          CorrectionIntegratorsSpec* spec) {
+  // One stream per instrument; a zero sigma draws nothing.
+  auto draw = [&](double sigma, Instrument which) {
+    return sigma == 0.0 ? 0.0 : sigma * NoiseStream(seed, which).normal();
+  };
+  spec->gain_error_12 += draw(r.scale_factor_sigma[0], Instrument::kIntegrator9);
+  spec->gain_error_34 += draw(r.scale_factor_sigma[1], Instrument::kIntegrator10);
+  spec->N3 *= 1.0 + draw(r.moment_sigma[0], Instrument::kDevice13);
+  spec->N4 *= 1.0 + draw(r.moment_sigma[1], Instrument::kDevice14);
+}
+
 CorrectionIntegrators::CorrectionIntegrators(const CorrectionIntegratorsSpec& spec,
                                              double loop_step)
     : spec_(spec), h_(loop_step), N12_(spec.N12_0), N34_(spec.N34_0) {

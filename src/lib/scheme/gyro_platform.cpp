@@ -28,6 +28,16 @@ void GyroPlatformSpec::validate(const std::string& prefix) const {
     requireAngleRange(prefix + ".initial_precession_error_deg" + idx, initial_precession_error[i],
                       -57.0, 57.0);
   }
+  static const char* axis[3] = {"[0]", "[1]", "[2]"};
+  for (int i = 0; i < 3; ++i) {
+    const NoiseTerms& n = noise[i];
+    const std::string r = prefix + ".random.";
+    requireNonNegative(r + "drift_sigma_deg_h" + axis[i], n.constant_sigma);
+    requireNonNegative(r + "arw_deg_rt_h" + axis[i], n.white_density);
+    requireNonNegative(r + "bias_instability_deg_h" + axis[i], n.gm_sigma);
+    requirePositive(r + "bias_instability_tau_s" + axis[i], n.gm_tau);
+    requireNonNegative(r + "rrw_deg_h_rt_h" + axis[i], n.walk_density);
+  }
   requireAngleRange(prefix + ".gimbal_lock_warning_deg", gimbal_lock_warning, 0.0, 90.0);
   stabilisation.validate(prefix + ".stabilisation");
 }
@@ -51,15 +61,27 @@ GyroPlatform::GyroPlatform(const GyroPlatformSpec& spec, const Quaterniond& q_Pt
   substeps_ = std::max(1, static_cast<int>(std::ceil(h_ * rate / 0.2)));
   if (!N0.allFinite())
     throw ConfigError("gyro_platform initial moments", "non-finite", "finite");
+  const Instrument which[3] = {Instrument::kGyroX, Instrument::kGyroY, Instrument::kGyroZ};
+  for (int i = 0; i < 3; ++i)
+    noise_[i] = NoiseProcess(spec_.noise[i], h_, spec_.random, which[i]);
+  drawNoise();
   omega_ = platformRate(N0, e_);
+}
+
+// The random drift over the coming step: drawn when the plant reaches t_k (constructor, end
+// of advance), so that the rate handed on by output() and the one advance() integrates agree.
+void GyroPlatform::drawNoise() {
+  for (int i = 0; i < 3; ++i)
+    noise_rate_[i] = noise_[i].next();
 }
 
 Vector3d GyroPlatform::platformRate(const Vector3d& N, const Vector3d& e) const {
   const double H = spec_.H;
-  // (2.19) with sin(pi/2 + e) = cos e; the drift adds its rate about each axis.
-  return Vector3d((N.x() / H + spec_.drift.x()) / std::cos(e.x()),
-                  (-N.y() / H + spec_.drift.y()) / std::cos(e.y()),
-                  (-N.z() / H + spec_.drift.z()) / std::cos(e.z()));
+  // (2.19) with sin(pi/2 + e) = cos e; the drift, deterministic and random, adds its rate
+  // about each axis.
+  const Vector3d d = spec_.drift + noise_rate_;
+  return Vector3d((N.x() / H + d.x()) / std::cos(e.x()), (-N.y() / H + d.y()) / std::cos(e.y()),
+                  (-N.z() / H + d.z()) / std::cos(e.z()));
 }
 
 GyroPlatform::Rates GyroPlatform::precessionRates(const Vector3d& e, const Vector3d& integ,
@@ -180,6 +202,7 @@ void GyroPlatform::advance(const CorrectionMoments& m, const VehicleTruth& truth
       C_BtoI = C_BtoI * expSO3(magnusRotationVector(hs, omega_b));
     }
   }
+  drawNoise();  // the next step's
   omega_ = platformRate(moments(1.0), e_);
   const Eigen::Vector2d d1 = m.moments.rate(1.0), d2 = m.moments.rate2(1.0);
   const double H = spec_.H;

@@ -14,6 +14,16 @@ void PendulumSensorsSpec::validate(const std::string& prefix) const {
   requireRange(prefix + ".damping", damping, 0.0, 10.0);
   requireAngleRange(prefix + ".bias_deg[0]", bias_theta, -5.7, 5.7);
   requireAngleRange(prefix + ".bias_deg[1]", bias_psi, -5.7, 5.7);
+  for (int i = 0; i < 2; ++i) {
+    const NoiseTerms& n = noise[i];
+    const std::string r = prefix + ".random.", ax = i == 0 ? "[0]" : "[1]";
+    requireNonNegative(r + "bias_sigma_arcsec" + ax, n.constant_sigma);
+    requireNonNegative(r + "white_arcsec_rt_hz" + ax, n.white_density);
+    requireNonNegative(r + "gm_sigma_arcsec" + ax, n.gm_sigma);
+    requirePositive(r + "gm_tau_s" + ax, n.gm_tau);
+    if (n.walk_density != 0.0)
+      throw ConfigError(r + "walk", formatValue(n.walk_density), "pendulums have no random walk");
+  }
 }
 
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f) {
@@ -26,6 +36,8 @@ PendulumSensors::PendulumSensors(const PendulumSensorsSpec& spec, double loop_st
     : spec_(spec), h_(loop_step) {
   spec_.validate("scheme.pendulum");
   requirePositive("loop step", loop_step);
+  noise_[0] = NoiseProcess(spec_.noise[0], h_, spec_.random, Instrument::kPendulum7);
+  noise_[1] = NoiseProcess(spec_.noise[1], h_, spec_.random, Instrument::kPendulum8);
 }
 
 PendulumAngles PendulumSensors::update(const PlatformState& platform, const VehicleTruth& truth) {
@@ -34,7 +46,10 @@ PendulumAngles PendulumSensors::update(const PlatformState& platform, const Vehi
                                 " and truth step " + std::to_string(truth.step) +
                                 " at pendulum step " + std::to_string(step_));
   const Matrix3d C_PtoI = platform.q_PtoI.toRotationMatrix();
-  const Eigen::Vector2d bias(spec_.bias_theta, spec_.bias_psi);
+  // The pick-off error over this step: the constant bias and the random errors (one draw per
+  // step each, in step order).
+  const Eigen::Vector2d bias(spec_.bias_theta + noise_[0].next(),
+                             spec_.bias_psi + noise_[1].next());
   // Equilibrium at scaled time s of the step: the platform from its handed-on rotation, the
   // specific force from the truth's polynomial.
   auto equilibrium = [&](double s) {
