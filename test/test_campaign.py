@@ -1,0 +1,180 @@
+#!/usr/bin/python3
+"""Tests of scripts/campaign (Monte Carlo campaigns through simulate_library): a tiny campaign
+(8 runs of 20 min at 1 Hz) is complete; --resume after deleting two run files recomputes only
+those and gives byte-identical statistics; a foreign directory is refused; bad keys and values
+give one line naming the key and exit 2, never a traceback.
+
+    /usr/bin/python3 test/test_campaign.py [--junit-xml FILE]      (from the package)
+
+Needs the built simulate_library (build/devel/lib/free_azimuth_ins/, or $FAI_SIMULATE_LIBRARY).
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+CAMPAIGN = os.path.join(ROOT, "scripts", "campaign")
+EXE = os.environ.get("FAI_SIMULATE_LIBRARY") or os.path.join(
+    ROOT, "build", "devel", "lib", "free_azimuth_ins", "simulate_library")
+
+BASE = """name: tiny
+duration: 600
+loop_rate: 1
+output_interval: 300
+route:
+  start: {lat_deg: 45, lon_deg: 10, heading_deg: 30, speed: 10}
+  legs: [{type: great_circle, duration: 100}]
+"""
+CAMPAIGN_YAML = """scenario: base.yaml
+runs: 8
+seed: 3
+duration: 1200
+budget:
+  scheme:
+    gyro:
+      random: {drift_sigma_deg_h: [0.01, 0.01, 0.0], arw_deg_rt_h: [0.001, 0.001, 0.001]}
+    pendulum:
+      random: {white_arcsec_rt_hz: [1, 1]}
+  initial:
+    random: {azimuth_sigma_arcmin: 1}
+"""
+
+
+@unittest.skipUnless(os.path.isfile(EXE), "simulate_library not built (%s)" % EXE)
+class CampaignTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="test_campaign.")
+        self.write("base.yaml", BASE)
+        self.write("c.yaml", CAMPAIGN_YAML)
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def write(self, name, text):
+        with open(os.path.join(self.dir, name), "w") as f:
+            f.write(text)
+        return os.path.join(self.dir, name)
+
+    def run_campaign(self, *args, campaign="c.yaml"):
+        env = dict(os.environ, FAI_SIMULATE_LIBRARY=EXE)
+        return subprocess.run([sys.executable, CAMPAIGN, os.path.join(self.dir, campaign)] +
+                              list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, env=env, timeout=300)
+
+    def read(self, *parts):
+        with open(os.path.join(*parts), "rb") as f:
+            return f.read()
+
+    def test_complete_resume_identical_and_foreign_refused(self):
+        out = os.path.join(self.dir, "out")
+        p = self.run_campaign("--output", out, "--jobs", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("8 runs computed, 0 already there", p.stdout)
+        runs = sorted(os.listdir(os.path.join(out, "runs")))
+        self.assertEqual(runs, sorted("run_%d.npy" % k for k in range(8)))  # nothing aside
+        t = np.load(os.path.join(out, "times.npy"))
+        np.testing.assert_array_equal(t, [0, 300, 600, 900, 1200])
+        arrays = [np.load(os.path.join(out, "runs", r)) for r in runs]
+        for a in arrays:
+            self.assertEqual((a.dtype, a.shape), (np.float32, (5, 6)))
+            # At most 64 bytes per sample (the file's header aside).
+            self.assertLessEqual(a.itemsize * a.shape[1], 64)
+            # pos error = hypot(north, east) to float32 and the sphere's small-distance
+            # approximation (relative 1e-5 at these distances).
+            np.testing.assert_allclose(a[:, 0], np.hypot(a[:, 1], a[:, 2]), rtol=1e-4,
+                                       atol=1e-3)
+        finals = [a[-1, 0] for a in arrays]
+        self.assertEqual(len(set(finals)), 8)  # every run differs
+        self.assertGreater(min(finals), 1.0)  # the budget gives errors of tens of metres+
+        stats = self.read(out, "stats.csv")
+        runs_csv = self.read(out, "runs.csv")
+        self.assertEqual(len(runs_csv.splitlines()), 9)
+        self.assertEqual(len(stats.splitlines()), 6)
+        # The statistics against numpy on the run files: the std of the north error at the end.
+        header = stats.splitlines()[0].decode().split(",")
+        last = [float(v) for v in stats.splitlines()[-1].decode().split(",")]
+        north = np.array([a[-1, 1] for a in arrays], dtype=np.float64)
+        # (to 1e-12 relative: numpy sums along another axis in another order)
+        self.assertAlmostEqual(last[header.index("north_m_std")] / float(north.std(ddof=1)),
+                               1.0, delta=1e-12)
+        self.assertAlmostEqual(last[header.index("cep_m")] / float(np.median(
+            np.array(finals, dtype=np.float64))), 1.0, delta=1e-12)
+        before = {r: self.read(out, "runs", r) for r in runs}
+        # --resume after deleting two run files: only those two are computed, same bits.
+        os.remove(os.path.join(out, "runs", "run_2.npy"))
+        os.remove(os.path.join(out, "runs", "run_5.npy"))
+        os.remove(os.path.join(out, "stats.csv"))
+        p = self.run_campaign("--output", out, "--resume", "--jobs", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("2 runs computed, 6 already there", p.stdout)
+        self.assertEqual(self.read(out, "stats.csv"), stats)
+        self.assertEqual(self.read(out, "runs.csv"), runs_csv)
+        for r in runs:
+            self.assertEqual(self.read(out, "runs", r), before[r], r)
+        # The same directory without --resume: refused, nothing changed.
+        p = self.run_campaign("--output", out)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--resume", p.stderr)
+        # Another campaign (another seed) into it: refused with a clear message.
+        self.write("other.yaml", CAMPAIGN_YAML.replace("seed: 3", "seed: 4"))
+        p = self.run_campaign("--output", out, "--resume", campaign="other.yaml")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("holds another campaign", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+        self.assertEqual(self.read(out, "stats.csv"), stats)
+        # A non-empty directory that is not a campaign's: refused.
+        junk = os.path.join(self.dir, "junk")
+        os.makedirs(junk)
+        self.write("junk/x.txt", "x")
+        p = self.run_campaign("--output", junk)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("not a campaign directory", p.stderr)
+
+    def test_bad_input_names_the_key(self):
+        cases = [
+            (CAMPAIGN_YAML.replace("arw_deg_rt_h: [0.001,", "arw_deg_rt_h: [-0.001,"),
+             "scheme.gyro.random.arw_deg_rt_h[0]"),
+            (CAMPAIGN_YAML.replace("white_arcsec_rt_hz: [1, 1]",
+                                   "white_arcsec_rt_hz: [1, 1], gm_tau_s: [0, 60]"),
+             "scheme.pendulum.random.gm_tau_s[0]"),
+            (CAMPAIGN_YAML.replace("white_arcsec_rt_hz: [1, 1]",
+                                   "white_arcsec_rt_hz: [1, 1], gm_tau_s: [-5, 60]"),
+             "scheme.pendulum.random.gm_tau_s[0]"),
+            (CAMPAIGN_YAML.replace("azimuth_sigma_arcmin: 1", "azimuth_sigma_arcmin: .nan"),
+             "azimuth_sigma_arcmin"),
+            (CAMPAIGN_YAML.replace("runs: 8", "runs: 0"), "runs"),
+            (CAMPAIGN_YAML.replace("seed: 3", "seed: -1"), "seed"),
+            (CAMPAIGN_YAML + "colour: red\n", "colour"),
+            (CAMPAIGN_YAML.replace("  initial:", "  vehicle:\n    x: 1\n  initial:"),
+             "budget.vehicle"),
+            (CAMPAIGN_YAML.replace("drift_sigma_deg_h", "drift_sigmaa_deg_h"),
+             "drift_sigmaa_deg_h"),
+            (CAMPAIGN_YAML.replace("scenario: base.yaml", "scenario: missing.yaml"),
+             "scenario"),
+        ]
+        for i, (text, key) in enumerate(cases):
+            self.write("bad.yaml", text)
+            out = os.path.join(self.dir, "bad_out_%d" % i)
+            p = self.run_campaign("--output", out, campaign="bad.yaml")
+            self.assertEqual(p.returncode, 2, (key, p.stdout, p.stderr))
+            self.assertIn(key, p.stderr)
+            self.assertNotIn("Traceback", p.stderr)
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
+            self.assertFalse(os.path.exists(out), key)  # nothing written
+        self.write("good.yaml", CAMPAIGN_YAML)
+        p = self.run_campaign("--output", os.path.join(self.dir, "o"), "--runs", "0",
+                              campaign="good.yaml")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--runs", p.stderr)
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, HERE)
+    import junit_unittest  # noqa: E402
+    sys.exit(junit_unittest.main(sys.argv, "test_campaign"))
