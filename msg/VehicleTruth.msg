@@ -4,13 +4,17 @@ Header header                        # stamp = t_k (simulated time), frame_id = 
 uint64 step                          # k: sequence number of the loop step, no gaps
 float64 t                            # t_k = k h, s
 float64 h                            # loop step, s
-geometry_msgs/Vector3 n_E            # unit Up (position / R)
+geometry_msgs/Vector3 n_E            # unit Up: position / R on the sphere S, the ellipsoid
+                                     #   normal (geodetic Up) on WGS-84
+geometry_msgs/Vector3 r_E            # ECEF position, m (WGS-84 truth; zero on the sphere,
+                                     #   where the position is R n_E)
+float64 height                       # above the WGS-84 ellipsoid, m (0 on the sphere)
 geometry_msgs/Vector3 v_E            # velocity relative to the Earth, m/s
 geometry_msgs/Vector3 a_E            # its derivative in E, m/s^2
 float64[9] C_BtoE                    # body attitude, row-major
 geometry_msgs/Vector3 omega_EB_B     # body rate relative to the Earth, rad/s
 float64 heading                      # course from North toward East, rad
-float64 speed                        # m/s over the sphere
+float64 speed                        # m/s over the sphere (WGS-84: along the ellipsoid surface)
 float64 heading_rate                 # rad/s
 geometry_msgs/Vector3 n_I            # unit Up, inertial axes
 geometry_msgs/Vector3 v_I            # inertial velocity of the suspension point, m/s

@@ -97,6 +97,8 @@ void toMsg(const VehicleTruth& in, msg::VehicleTruth* m) {
   m->h = in.h;
   const VehicleState& s = in.state;
   put(s.n_E, &m->n_E);
+  put(s.r_E, &m->r_E);
+  m->height = s.height;
   put(s.v_E, &m->v_E);
   put(s.a_E, &m->a_E);
   put(s.C_BtoE, &m->C_BtoE);
@@ -124,6 +126,8 @@ bool fromMsg(const msg::VehicleTruth& m, VehicleTruth* out, std::string* bad) {
   o.h = r.num(m.h, "h");
   o.state.t = o.t;
   o.state.n_E = r.vec(m.n_E, "n_E");
+  o.state.r_E = r.vec(m.r_E, "r_E");
+  o.state.height = r.num(m.height, "height");
   o.state.v_E = r.vec(m.v_E, "v_E");
   o.state.a_E = r.vec(m.a_E, "a_E");
   o.state.C_BtoE = r.mat(m.C_BtoE, "C_BtoE");
@@ -305,7 +309,7 @@ bool fromMsg(const msg::PlatformCourse& m, PlatformCourse* out, std::string* bad
 
 boost::shared_ptr<sensor_msgs::NavSatFix> makeNavSatFix(const ros::Time& stamp,
                                                         const std::string& frame_id, double lat,
-                                                        double lon, bool valid) {
+                                                        double lon, double altitude, bool valid) {
   const boost::shared_ptr<sensor_msgs::NavSatFix> fix(new sensor_msgs::NavSatFix);
   fix->header.stamp = stamp;
   fix->header.frame_id = frame_id;
@@ -313,7 +317,7 @@ boost::shared_ptr<sensor_msgs::NavSatFix> makeNavSatFix(const ros::Time& stamp,
       valid ? sensor_msgs::NavSatStatus::STATUS_FIX : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
   fix->latitude = lat * kRadToDeg;
   fix->longitude = lon * kRadToDeg;
-  fix->altitude = 0.0;  // on the sphere S
+  fix->altitude = altitude;  // above the WGS-84 ellipsoid (NavSatFix's datum); 0 on S
   fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
   return fix;
 }

@@ -51,7 +51,12 @@ void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
   solution_pub_.publish(m);
   if (isSample(s.step)) {
     sample_pub_.publish(m);
-    fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, s.lat, s.lon, s.valid));
+    // The scheme has no vertical channel (it computes latitude and longitude on its sphere):
+    // the height in nav/fix is taken from outside, the truth's height at t as a barometric
+    // altimeter would give it (the route's, so no truth input is needed and a replay from the
+    // moments alone gives the same fixes). 0 on the sphere S.
+    const double altitude = setup_.route->at(s.t, false).height;
+    fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, s.lat, s.lon, altitude, s.valid));
   }
   published_ = s.step;
   if (s.step > 0)

@@ -114,8 +114,10 @@ void VehicleMotionNode::publishStep(int64_t k) {
   truth_pub_.publish(m);
   if (isSample(k)) {
     sample_pub_.publish(m);
+    // Geodetic on WGS-84 (n_E is the ellipsoid normal there), the height above the ellipsoid.
     const GeoPosition g = latLonFromUp(ts.state.n_E);
-    fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, g.lat, g.lon, true));
+    fix_pub_.publish(
+        makeNavSatFix(m->header.stamp, fix_frame_, g.lat, g.lon, ts.state.height, true));
   }
   progressed(k);
 }

@@ -40,11 +40,12 @@ bool fromMsg(const msg::CorrectionMoments& in, CorrectionMoments* out, std::stri
 bool fromMsg(const msg::NavigationSolution& in, NavigationSolution* out, std::string* bad);
 bool fromMsg(const msg::PlatformCourse& in, PlatformCourse* out, std::string* bad);
 
-// A position on the sphere S as sensor_msgs/NavSatFix (degrees, altitude 0; status FIX, or
-// NO_FIX when `valid` is false), by pointer to publish without a copy. lat, lon in rad.
+// A position as sensor_msgs/NavSatFix (degrees; status FIX, or NO_FIX when `valid` is false),
+// by pointer to publish without a copy. lat, lon in rad (geodetic on WGS-84); altitude in m
+// above the WGS-84 ellipsoid, as NavSatFix defines it (0 on the sphere S, which has no height).
 boost::shared_ptr<sensor_msgs::NavSatFix> makeNavSatFix(const ros::Time& stamp,
                                                         const std::string& frame_id, double lat,
-                                                        double lon, bool valid);
+                                                        double lon, double altitude, bool valid);
 
 NavForm navFormFromName(const std::string& s, bool* ok);
 NavStatus navStatusFromName(const std::string& s, bool* ok);
