@@ -92,6 +92,7 @@ target_link_libraries(simulate_library free_azimuth_ins_config)
 # The ROS node suite: one thin node per block, and the same classes composed in one process.
 add_library(free_azimuth_ins_ros
   src/ros/messages.cpp
+  src/ros/standard_outputs.cpp
   src/ros/joint_states.cpp
   src/ros/ros_params.cpp
   src/ros/suite_node.cpp
@@ -159,7 +160,7 @@ if(CATKIN_ENABLE_TESTING)
   # rostests: the node suite, each with its own master (rostest starts one on a free port).
   find_package(rostest REQUIRED)
   foreach(t suite_composed suite_separate suite_known_course node_faults replay record
-      user_block)
+      user_block ros_outputs)
     add_rostest(test/rostest/${t}.test)
   endforeach()
   foreach(t ${FAI_GTESTS})

@@ -42,6 +42,15 @@ vehicle_motion:
                              #   suite's)
   earth_frame: earth         # frame of the truth's Earth-fixed vectors (REP 105: ECEF)
   fix_frame: base_link       # frame_id of vehicle/fix
+  publish_tf: true           # publish this node's tf2 frames on /tf every tf_interval (false:
+                             #   none, for the fastest runs; view.launch turns it off: the
+                             #   visualizer publishes them)
+  tf_interval: auto          # s of simulated time, [loop step, 1e6]: between tf2 frames (auto: the
+                             #   scenario's output_interval, the sample steps)
+  base_frame: base_link      # tf2: the vehicle body from the truth, child of earth_frame (REP 103:
+                             #   x forward, y left, z up)
+  enu_frame: enu             # tf2: the local level at the true position (East-North-Up), child of
+                             #   earth_frame
 
 gyro_platform:
   progress_every: 50         # steps, [1, 100000]: between platform/progress messages
@@ -49,6 +58,15 @@ gyro_platform:
                              #   output_interval)
   joint_prefix: ""           # prefix of the joint names (a URDF from make_urdf.py --prefix)
   platform_frame: platform   # frame_id of platform/state
+  publish_tf: true           # publish this node's tf2 frames on /tf every tf_interval (false:
+                             #   none, for the fastest runs; view.launch turns it off: the
+                             #   visualizer publishes them)
+  tf_interval: auto          # s of simulated time, [loop step, 1e6]: between tf2 frames (auto: the
+                             #   scenario's output_interval, the sample steps)
+  earth_frame: earth         # tf2: the parent of true_platform_frame (REP 105: ECEF)
+  true_platform_frame: platform_true # tf2: the true platform (its attitude C_PtoE at t, at the
+                             #   vehicle), child of earth_frame; not `platform`, the URDF's link
+                             #   under base_link
   state_subscribers: auto    # [0, 100]: subscribers platform/state waits for (auto: the suite's)
   sample_subscribers: auto   # [0, 100]: subscribers platform/state_sample waits for (auto: the
                              #   suite's)
@@ -71,6 +89,13 @@ correction_integrators:
 navigation_computer:
   earth_frame: earth         # frame of the solution's Earth-fixed vectors
   fix_frame: base_link       # frame_id of nav/fix
+  publish_tf: true           # publish this node's tf2 frames on /tf every tf_interval (false:
+                             #   none, for the fastest runs; view.launch turns it off: the
+                             #   visualizer publishes them)
+  tf_interval: auto          # s of simulated time, [loop step, 1e6]: between tf2 frames (auto: the
+                             #   scenario's output_interval, the sample steps)
+  platform_nav_frame: platform_nav # tf2: the platform as the computer believes it (C_PtoE at the
+                             #   computed position), child of earth_frame
   solution_subscribers: auto # [0, 100]: subscribers nav/solution waits for (auto: the suite's)
   sample_subscribers: auto   # [0, 100]: subscribers nav/solution_sample waits for (auto: the
                              #   suite's)
@@ -81,6 +106,11 @@ nav_error_monitor:
   exit_on_stall: true        # end the run (with what was computed) after a stall report
   linger: 0.0                # s of wall time, [0, 60]: stay up after the last step, so that
                              #   viewers get it (view.launch: 1)
+  publish_attitude: true     # publish nav/attitude (sensor_msgs/Imu) and nav/odom
+                             #   (nav_msgs/Odometry) of the computed solution at the sample steps
+  earth_frame: earth         # frame_id of nav/odom (REP 105: ECEF)
+  base_frame: base_link      # frame_id of nav/attitude, child_frame_id of nav/odom (the vehicle
+                             #   body, REP 103)
 
 platform_visualizer:         # not part of the loop: it has none of the common parameters
   interval: 0.1              # s of simulated time, [loop step, 1e6]: the picture grid

@@ -8,6 +8,11 @@
   record: rosbag records every topic needed to replay the run into <output_dir>/run.bag.
   rviz: the viewers of launch/viewers.launch too (the run still ends when it is done; for
     watching, view.launch paces it and keeps the views up).
+  tf: the suite publishes the run's tf2 frames on /tf at the output interval (earth -> base_link,
+    enu from vehicle_motion; earth -> platform_true from gyro_platform; earth -> platform_nav
+    from navigation_computer). Off by default with rviz:=true and in view.launch, where
+    platform_visualizer publishes earth -> base_link, enu, platform_nav at its pictures' steps
+    (one publisher per frame). false: no /tf, for the fastest runs.
   replace: run a user's own block in place of the C++ one (composed:=false only; the lockstep
     it must speak is doc/block_contract.md): correction_integrators is
     scripts/correction_integrators.py, with law:=standard (the C++ law, bit-identical) or
@@ -28,6 +33,7 @@
   <!-- The run ends when the monitor is done (false: leave the others up, for tests). -->
   <arg name="required" default="true"/>
   <arg name="rviz" default="false"/>
+  <arg name="tf" default="$(eval not arg('rviz'))"/>
   <arg name="replace" default=""/>
   <arg name="law" default="standard"/>
   <arg name="damping_ratio" default="0.5"/>
@@ -48,6 +54,9 @@
   <rosparam if="$(eval record_topics != '')" param="/free_azimuth_ins/recorded_topics"
             subst_value="true">$(arg record_topics)</rosparam>
   <param name="/nav_error_monitor/output_dir" value="$(arg output_path)"/>
+  <param name="/vehicle_motion/publish_tf" value="$(arg tf)"/>
+  <param name="/gyro_platform/publish_tf" value="$(arg tf)"/>
+  <param name="/navigation_computer/publish_tf" value="$(arg tf)"/>
 
   <node if="$(arg composed)" pkg="free_azimuth_ins" type="composed_suite"
         name="free_azimuth_ins_suite" output="screen" required="$(arg required)"/>

@@ -35,6 +35,8 @@
     <arg name="output_dir" value="$(arg output_dir)"/>
     <!-- Keep the views up after the monitor ends the run. -->
     <arg name="required" value="false"/>
+    <!-- platform_visualizer publishes the frames, of the step it draws: one publisher each. -->
+    <arg name="tf" value="false"/>
   </include>
 
   <include file="$(find free_azimuth_ins)/launch/viewers.launch">

@@ -17,13 +17,20 @@ GyroPlatformNode::GyroPlatformNode(const ros::NodeHandle& nh, const ros::NodeHan
   params_.load(gyroPlatformParams(),
                {{"joint_state_interval", scenario_.output_interval},
                 {"state_subscribers", links(known_course ? 2 : 1, topics::kPlatform)},
-                {"sample_subscribers", links(1, topics::kPlatformSample)}},
+                {"sample_subscribers", links(1, topics::kPlatformSample)},
+                {"tf_interval", scenario_.output_interval}},
                setup_.h);
   progress_every_ = params_.integer("progress_every");
   joint_stride_ =
       std::max<int64_t>(1, std::llround(params_.number("joint_state_interval") / setup_.h));
   prefix_ = params_.text("joint_prefix");
   platform_frame_ = params_.text("platform_frame");
+  earth_frame_ = params_.text("earth_frame");
+  true_platform_frame_ = params_.text("true_platform_frame");
+  tf_steps_ = makeTfSteps(params_.boolean("publish_tf"), params_.number("tf_interval"), setup_.h,
+                          last_step_);
+  if (tf_steps_.stride > 0)
+    tf_.reset(new tf2_ros::TransformBroadcaster);
   const int state_subs = params_.integer("state_subscribers");
   const int sample_subs = params_.integer("sample_subscribers");
   const int queue = queue_size_;
@@ -65,6 +72,13 @@ void GyroPlatformNode::process() {
         sample_pub_.publish(m);
       if (k_ % joint_stride_ == 0 || k_ == last_step_)
         publishJoints(p);
+      if (tf_steps_.contains(k_)) {
+        // The true platform in the Earth frame, C_PtoE = C_EtoI(t)^T C_PtoI, at the vehicle.
+        const VehicleTruth& truth = truth_q_.front();
+        const Matrix3d C_PtoE = setup_.earth.C_EtoI(p.t).transpose() * p.q_PtoI.toRotationMatrix();
+        tf_->sendTransform(tfTransform(earth_frame_, true_platform_frame_, m->header.stamp,
+                                       truePosition_E(setup_.earth, truth.state), C_PtoE));
+      }
       output_done_ = true;
       progressed(k_);
       if (k_ % progress_every_ == 0 || k_ == last_step_) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "free_azimuth_ins/ros/node_params.h"
+#include "free_azimuth_ins/ros/standard_outputs.h"
 
 namespace fai {
 namespace ros_io {
@@ -26,6 +27,16 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
   // Wall seconds to stay up after the last step, so that viewers that do not acknowledge
   // (platform_visualizer) still get the last messages before the run's process exits.
   linger_ = params_.number("linger");
+  earth_frame_ = params_.text("earth_frame");
+  base_frame_ = params_.text("base_frame");
+  // The instrument's attitude and pose in standard messages. Here, not in the navigation
+  // computer: this node already holds the plant's gimbal angles and the computed solution of
+  // each sample step, where the computer would need the platform as a new input (another
+  // subscriber gating gyro_platform, a topic its replay from a bag would lack).
+  if (params_.boolean("publish_attitude")) {
+    attitude_pub_ = nh_.advertise<sensor_msgs::Imu>(topics::kNavAttitude, outQueue(100));
+    odom_pub_ = nh_.advertise<nav_msgs::Odometry>(topics::kNavOdom, outQueue(100));
+  }
   const int queue = queue_size_;
   // vehicle_motion paces on these.
   errors_pub_ = GatedPublisher<msg::NavigationErrors>(
@@ -102,6 +113,15 @@ void NavErrorMonitorNode::processSamples() {
       const double wall = (now - start_wall_).toSec();
       ROS_INFO("t = %.0f s (%.1f%%), %.0fx real time, position error %.3g m", s.truth.t,
                100.0 * double(next_sample_) / double(std::max<int64_t>(1, last_step_)),
+    if (attitude_pub_ && s.nav.valid) {
+      // From the instrument's own quantities only (gimbal angles, computed C_PtoE, lat, lon).
+      const InstrumentAttitude a = instrumentAttitude(s.platform, s.nav);
+      const ros::Time stamp(s.nav.t);
+      attitude_pub_.publish(makeAttitudeImu(stamp, base_frame_, a));
+      odom_pub_.publish(makeOdometry(stamp, earth_frame_, base_frame_,
+                                     computedPosition_E(setup_.earth, s.nav.lat, s.nav.lon),
+                                     a.C_BtoE));
+    }
                s.truth.t / wall, s.errors.position_error);
       if (csv_)
         csv_->flush();

@@ -14,10 +14,18 @@ NavigationComputerNode::NavigationComputerNode(const ros::NodeHandle& nh,
       known_course_(setup_.navigation.form == NavForm::kKnownCourse),
       moments_q_(topics::kMoments, every_step_),
       course_q_(topics::kCourse, every_step_) {
-  params_.load(navigationComputerParams(), {{"solution_subscribers", links(0, topics::kNav)},
-                                            {"sample_subscribers", links(1, topics::kNavSample)}});
+  params_.load(navigationComputerParams(),
+               {{"solution_subscribers", links(0, topics::kNav)},
+                {"sample_subscribers", links(1, topics::kNavSample)},
+                {"tf_interval", scenario_.output_interval}},
+               setup_.h);
   earth_frame_ = params_.text("earth_frame");
   fix_frame_ = params_.text("fix_frame");
+  platform_nav_frame_ = params_.text("platform_nav_frame");
+  tf_steps_ = makeTfSteps(params_.boolean("publish_tf"), params_.number("tf_interval"), setup_.h,
+                          last_step_);
+  if (tf_steps_.stride > 0)
+    tf_.reset(new tf2_ros::TransformBroadcaster);
   const int solution_subs = params_.integer("solution_subscribers");
   const int sample_subs = params_.integer("sample_subscribers");
   const int queue = queue_size_;
@@ -58,6 +66,9 @@ void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
     const double altitude = setup_.route->at(s.t, false).height;
     fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, s.lat, s.lon, altitude, s.valid));
   }
+  if (tf_steps_.contains(s.step) && s.valid)  // an invalid solution has no position to show
+    tf_->sendTransform(tfTransform(earth_frame_, platform_nav_frame_, m->header.stamp,
+                                   computedPosition_E(setup_.earth, s.lat, s.lon), s.C_PtoE));
   published_ = s.step;
   if (s.step > 0)
     progressed(s.step);  // t_0 is not progress of the loop

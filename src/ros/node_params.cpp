@@ -12,6 +12,19 @@ P subscriberCount(const char* name, const char* topic) {
   const std::string help = std::string("subscribers ") + topic + " waits for (auto: the suite's)";
   return P::integerAuto(name, 0, 100, "", help.c_str());
 }
+
+// The tf2 frames a node publishes on /tf (not part of the lockstep: never waited for).
+P publishTf() {
+  return P::boolean("publish_tf", true,
+                    "publish this node's tf2 frames on /tf every tf_interval (false: none, for "
+                    "the fastest runs; view.launch turns it off: the visualizer publishes them)");
+}
+P tfInterval() {
+  return P::numberAuto(
+             "tf_interval", 0.0, 1e6, "s of simulated time",
+             "between tf2 frames (auto: the scenario's output_interval, the sample steps)")
+      .atLeastLoopStep();
+}
 }  // namespace
 
 const std::vector<ParamSpec>& commonParams() {
@@ -47,6 +60,13 @@ const std::vector<ParamSpec>& vehicleMotionParams() {
       subscriberCount("sample_subscribers", "vehicle/truth_sample"),
       P::text("earth_frame", "earth", "frame of the truth's Earth-fixed vectors (REP 105: ECEF)"),
       P::text("fix_frame", "base_link", "frame_id of vehicle/fix"),
+      publishTf(),
+      tfInterval(),
+      P::text("base_frame", "base_link",
+              "tf2: the vehicle body from the truth, child of earth_frame (REP 103: x forward, y "
+              "left, z up)"),
+      P::text("enu_frame", "enu",
+              "tf2: the local level at the true position (East-North-Up), child of earth_frame"),
   };
   return t;
 }
@@ -59,6 +79,12 @@ const std::vector<ParamSpec>& gyroPlatformParams() {
           .atLeastLoopStep(),
       P::text("joint_prefix", "", "prefix of the joint names (a URDF from make_urdf.py --prefix)"),
       P::text("platform_frame", "platform", "frame_id of platform/state"),
+      publishTf(),
+      tfInterval(),
+      P::text("earth_frame", "earth", "tf2: the parent of true_platform_frame (REP 105: ECEF)"),
+      P::text("true_platform_frame", "platform_true",
+              "tf2: the true platform (its attitude C_PtoE at t, at the vehicle), child of "
+              "earth_frame; not `platform`, the URDF's link under base_link"),
       subscriberCount("state_subscribers", "platform/state"),
       subscriberCount("sample_subscribers", "platform/state_sample"),
   };
@@ -90,6 +116,11 @@ const std::vector<ParamSpec>& navigationComputerParams() {
   static const std::vector<ParamSpec> t = {
       P::text("earth_frame", "earth", "frame of the solution's Earth-fixed vectors"),
       P::text("fix_frame", "base_link", "frame_id of nav/fix"),
+      publishTf(),
+      tfInterval(),
+      P::text("platform_nav_frame", "platform_nav",
+              "tf2: the platform as the computer believes it (C_PtoE at the computed position), "
+              "child of earth_frame"),
       subscriberCount("solution_subscribers", "nav/solution"),
       subscriberCount("sample_subscribers", "nav/solution_sample"),
   };
@@ -105,6 +136,12 @@ const std::vector<ParamSpec>& navErrorMonitorParams() {
                  "end the run (with what was computed) after a stall report"),
       P::number("linger", 0.0, 0.0, 60.0, "s of wall time",
                 "stay up after the last step, so that viewers get it (view.launch: 1)"),
+      P::boolean("publish_attitude", true,
+                 "publish nav/attitude (sensor_msgs/Imu) and nav/odom (nav_msgs/Odometry) of the "
+                 "computed solution at the sample steps"),
+      P::text("earth_frame", "earth", "frame_id of nav/odom (REP 105: ECEF)"),
+      P::text("base_frame", "base_link",
+              "frame_id of nav/attitude, child_frame_id of nav/odom (the vehicle body, REP 103)"),
   };
   return t;
 }

@@ -11,17 +11,19 @@ namespace ros_io {
 VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : SuiteNode(nh, pnh, "vehicle_motion"), vehicle_(makeVehicleMotion(setup_)) {
   const bool known_course = scenario_.nav_form == NavForm::kKnownCourse;
-  params_.load(vehicleMotionParams(),
-               {// /clock costs roscpp tens of microseconds a message (it wakes its timer threads):
-                // by default 1 s of simulated time when running flat out, about every 20 ms of wall
-                // time when paced.
-                {"clock_period",
-                 realtime_factor_ > 0 ? std::clamp(0.02 * realtime_factor_, setup_.h, 1.0) : 1.0},
-                // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
-                {"truth_subscribers", links(known_course ? 3 : 2, topics::kTruth)},
-                {"sample_subscribers", [this] {
-                   return links(params_.boolean("pace_on_monitor") ? 1 : 0, topics::kTruthSample);
-                 }}});
+  params_.load(
+      vehicleMotionParams(),
+      {// /clock costs roscpp tens of microseconds a message (it wakes its timer threads):
+       // by default 1 s of simulated time when running flat out, about every 20 ms of wall
+       // time when paced.
+       {"clock_period",
+        realtime_factor_ > 0 ? std::clamp(0.02 * realtime_factor_, setup_.h, 1.0) : 1.0},
+       // gyro_platform and pendulum_sensors (and nav_error_monitor for the known course).
+       {"truth_subscribers", links(known_course ? 3 : 2, topics::kTruth)},
+       {"sample_subscribers",
+        [this] { return links(params_.boolean("pace_on_monitor") ? 1 : 0, topics::kTruthSample); }},
+       {"tf_interval", scenario_.output_interval}},
+      setup_.h);
   window_ = params_.integer("window");
   recorder_window_ = params_.integer("recorder_window");
   clock_period_ = params_.number("clock_period");
@@ -31,6 +33,12 @@ VehicleMotionNode::VehicleMotionNode(const ros::NodeHandle& nh, const ros::NodeH
   const int sample_subs = params_.integer("sample_subscribers");
   earth_frame_ = params_.text("earth_frame");
   fix_frame_ = params_.text("fix_frame");
+  base_frame_ = params_.text("base_frame");
+  enu_frame_ = params_.text("enu_frame");
+  tf_steps_ = makeTfSteps(params_.boolean("publish_tf"), params_.number("tf_interval"), setup_.h,
+                          last_step_);
+  if (tf_steps_.stride > 0)
+    tf_.reset(new tf2_ros::TransformBroadcaster);
   const int queue = static_cast<int>(window_ + 16);
   truth_pub_ = GatedPublisher<msg::VehicleTruth>(
       nh_.advertise<msg::VehicleTruth>(topics::kTruth, outQueue(queue)), truth_subs);
@@ -118,6 +126,14 @@ void VehicleMotionNode::publishStep(int64_t k) {
     const GeoPosition g = latLonFromUp(ts.state.n_E);
     fix_pub_.publish(
         makeNavSatFix(m->header.stamp, fix_frame_, g.lat, g.lon, ts.state.height, true));
+  }
+  if (tf_steps_.contains(k)) {
+    // The truth's frames (REP 105): the body and the local level (ENU) at the vehicle.
+    const Vector3d r_E = truePosition_E(setup_.earth, ts.state);
+    const GeoPosition g = latLonFromUp(ts.state.n_E);
+    tf_->sendTransform(std::vector<geometry_msgs::TransformStamped>{
+        tfTransform(earth_frame_, base_frame_, m->header.stamp, r_E, ts.state.C_BtoE),
+        tfTransform(earth_frame_, enu_frame_, m->header.stamp, r_E, C_GtoE(g.lat, g.lon))});
   }
   progressed(k);
 }

@@ -4,8 +4,12 @@
 // (names of urdf/free_azimuth_platform.urdf) for robot_state_publisher.
 #pragma once
 
-#include <sensor_msgs/JointState.h>
+#include <memory>
 
+#include <sensor_msgs/JointState.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "free_azimuth_ins/ros/standard_outputs.h"
 #include "free_azimuth_ins/ros/suite_node.h"
 #include "free_azimuth_ins/scheme/gyro_platform.h"
 
@@ -35,7 +39,10 @@ class GyroPlatformNode : public SuiteNode {
   bool output_done_ = false;
   int progress_every_ = 50;
   int64_t joint_stride_ = 1;
-  std::string prefix_, platform_frame_;
+  std::string prefix_, platform_frame_, earth_frame_, true_platform_frame_;
+  // tf2: earth -> platform_true (the plant's attitude C_PtoE at t, at the vehicle).
+  TfSteps tf_steps_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 
 }  // namespace ros_io

@@ -54,6 +54,9 @@ class NavErrorMonitorNode : public SuiteNode {
   double progress_interval_ = 5.0;
   bool finished_ = false, exit_on_stall_ = true;
   ros::WallTime start_wall_, last_print_, stall_since_;
+  // nav/attitude, nav/odom: not part of the lockstep (never waited for).
+  ros::Publisher attitude_pub_, odom_pub_;
+  std::string earth_frame_, base_frame_;
   std::string stall_what_;
 };
 

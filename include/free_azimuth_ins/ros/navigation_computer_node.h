@@ -4,8 +4,12 @@
 // then t_{k+1} from the moments of step k) and sensor_msgs/NavSatFix at the output interval.
 #pragma once
 
-#include <sensor_msgs/NavSatFix.h>
+#include <memory>
 
+#include <sensor_msgs/NavSatFix.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "free_azimuth_ins/ros/standard_outputs.h"
 #include "free_azimuth_ins/ros/suite_node.h"
 #include "free_azimuth_ins/scheme/navigation_computer.h"
 
@@ -31,7 +35,10 @@ class NavigationComputerNode : public SuiteNode {
   GatedPublisher<msg::NavigationSolution> solution_pub_, sample_pub_;
   GatedPublisher<sensor_msgs::NavSatFix> fix_pub_;
   int64_t published_ = -1;
-  std::string earth_frame_, fix_frame_;
+  std::string earth_frame_, fix_frame_, platform_nav_frame_;
+  // tf2: earth -> platform_nav (C_PtoE at the computed position).
+  TfSteps tf_steps_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 
 }  // namespace ros_io

@@ -39,6 +39,9 @@ constexpr const char* kMomentsSample = "integrators/moments_sample";
 constexpr const char* kNav = "nav/solution";
 constexpr const char* kNavSample = "nav/solution_sample";
 constexpr const char* kNavFix = "nav/fix";
+// The instrument's attitude (sensor_msgs/Imu) and pose (nav_msgs/Odometry), nav_error_monitor.
+constexpr const char* kNavAttitude = "nav/attitude";
+constexpr const char* kNavOdom = "nav/odom";
 constexpr const char* kErrors = "monitor/errors";
 constexpr const char* kCourse = "monitor/course";
 constexpr const char* kScenarioParam = "/free_azimuth_ins/scenario";

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <map>
+#include <memory>
 
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <tf2_ros/transform_broadcaster.h>
 
+#include "free_azimuth_ins/ros/standard_outputs.h"
 #include "free_azimuth_ins/ros/suite_node.h"
 #include "free_azimuth_ins/scheme/vehicle_motion.h"
 
@@ -38,7 +41,10 @@ class VehicleMotionNode : public SuiteNode {
   int64_t window_ = 200, monitor_window_ = 0;
   bool pace_plant_ = true, pace_monitor_ = true;
   double clock_period_ = 0.1, next_clock_ = 0.0;
-  std::string earth_frame_, fix_frame_;
+  std::string earth_frame_, fix_frame_, base_frame_, enu_frame_;
+  // tf2: earth -> base_link (the true body), earth -> enu (the true local level).
+  TfSteps tf_steps_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   ros::WallTime start_wall_;
   bool started_ = false;
 };
