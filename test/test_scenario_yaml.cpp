@@ -174,8 +174,10 @@ class TempDir {
   fs::path path_;
 };
 
+// duration 3: within every track these tests load (the shortest, tracks/t.csv, spans 3 s; a
+// shorter track is an error, see RouteShorterThanTheScenario).
 const char* kTrackBase = R"(name: track
-duration: 20
+duration: 3
 route:
   type: track_file
   file: FILE

@@ -1,13 +1,20 @@
 # Every key of a scenario file, with its unit, default and accepted range. This file is itself
 # a valid scenario (the ship of ship_45N_turns.yaml, shortened); a test loads it.
 # Angles are in degrees in these files (keys end in _deg, _deg_s, _deg_h); everything inside the
-# programs is SI and radians. Unknown keys are errors, not ignored.
+# programs is SI and radians. Unknown keys are errors, not ignored, and so is a key given twice
+# in one map (the error names both lines). A scenario file is at most 16 MiB.
+# Stiffness: the gyro plant and second-order pendulums integrate internally with RK4 substeps,
+# at most 10000 per loop step (bounded work per step, so a run stops promptly on Ctrl-C). A
+# setting that would need more (large friction, gains, a short pendulum period or a small H for
+# this loop_rate) is an error naming the largest (or smallest) value that fits at this
+# loop_rate and the loop_rate that would fit it.
 
 name: reference            # text: names the run in summary.yaml and messages
 description: Every key     # text, optional
 duration: 600              # s, > 0, a whole number of loop steps
 loop_rate: 100             # Hz, [0.001, 1e5]: the blocks exchange their outputs once per step
-output_interval: 10        # s, >= one loop step: rows of results.csv (and recorded samples)
+output_interval: 10        # s, >= one loop step and a whole number of them (the error names
+                           #   the nearest valid values): rows of results.csv (and samples)
 exchange_order: 3          # 3 (default): step polynomials; 1: first-order hold; 0: zero-order
                            #   hold of every signal handed on (for studying the loop's error)
 exchange_moments_only: false  # true: apply exchange_order 0/1 to the correction moments only
@@ -42,7 +49,9 @@ scheme:
                            # exact: theta = atan2(-f_y, f_z), psi = atan2(f_x, f_z)
     dynamics: equilibrium  # equilibrium: the pendulums sit at equilibrium (the seed)
                            # second_order: damped pendulums about that equilibrium
-    period: 1.0            # s, > 0: natural period (second_order only)
+    period: 1.0            # s, > 0: natural period (second_order only); 40 RK4 substeps
+                           #   per period (of the fast mode when damping > 1), at most 10000
+                           #   per loop step: period >= 0.004 x loop step (x (z + sqrt(z^2-1)))
     damping: 0.7           # [0, 10]: damping ratio (second_order only)
     bias_deg: [0.0, 0.0]   # deg, |.| <= 5.7: pick-off errors of pendulums 7 and 8
     random:                # random pick-off errors of pendulums 7, 8, added where bias_deg
@@ -74,6 +83,9 @@ scheme:
       viscous_friction: 0.0   # N m s/rad, >= 0: gimbal bearings
       coulomb_friction: 0.0   # N m, >= 0: gimbal bearings
       coulomb_rate_scale: 1.0e-3  # rad/s, > 0: friction = coulomb * tanh(rate / scale)
+      # Together: (viscous_friction + coulomb_friction / coulomb_rate_scale + kp) / H
+      #   + sqrt(ki / H) <= 2000 x loop_rate (1/s; RK4 substeps of at most 0.2 / that rate,
+      #   10000 per loop step at most); enabled: false drops kp and ki from the sum
   integrators:
     gain_error_12: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 9
     gain_error_34: 0.0     # [-0.5, 0.5]: relative scale-factor error of integrator 10
@@ -117,6 +129,9 @@ route:
   #   - [60, 45.001, 10.002]
   # smoothing_time: 20     # s, >= 0: smoothing-spline bandwidth; 0 interpolates
   # min_speed_for_heading: 0.5  # m/s, > 0: below it the heading is held or interpolated
+  # past_end: error        # error | extrapolate: samples must span [0, duration]; a shorter
+  #                        #   list is an error unless extrapolate accepts the great-circle
+  #                        #   extrapolation past its ends (then reported as a note)
   # --- type: track_file (instead of start/jerk_max/legs): a recorded track, e.g.
   #   config/scenarios/harbour_track.yaml; the format is described in track_file.h (columns
   #   time, lat, lon [, height] [, heading], comma- or whitespace-separated, optional header) ---
@@ -134,7 +149,12 @@ route:
   # max_speed: 350             # m/s, > 0: a faster step between consecutive samples is a
   #                            #   position jump (always an error); default 350
   # min_speed_for_heading: 0.5 # m/s, > 0: as for samples; a heading column is used below it
+  # past_end: error            # error | extrapolate: as for samples; the track (after the
+  #                            #   shift to t = 0) must last the scenario's duration
   # sway: {...}                # as above
+  # Limits: a track file is at most 128 MiB and each line at most 4096 bytes (a device such
+  # as /dev/zero, or a binary, is an error naming the limit); bytes quoted from the file in
+  # messages are shown visibly (\0, \t, \xNN).
   # Times are shifted to start at 0; heights are read and reported, not used. What the loader
   # read and repaired is printed as notes by simulate_library (simulate --library, --check).
   # --- type: navsatfix_bag: a bag of sensor_msgs/NavSatFix; scripts/simulate (rosrun

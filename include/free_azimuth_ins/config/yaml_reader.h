@@ -68,9 +68,12 @@ class YamlMap {
   void mark(const std::string& key) const;
 };
 
-// Parses YAML text; syntax errors become ConfigError with the line.
+// Parses YAML text; syntax errors and a key repeated within a mapping become ConfigError with
+// the line (both lines for a repeat).
 YAML::Node parseYaml(const std::string& text, const std::string& source);
-// The whole file; ConfigError naming it if it cannot be read.
+// The largest scenario file read (readTextFile), bytes.
+constexpr size_t kMaxScenarioBytes = size_t(16) << 20;
+// The whole file, at most kMaxScenarioBytes; ConfigError naming it if it cannot be read.
 std::string readTextFile(const std::string& path);
 
 }  // namespace fai

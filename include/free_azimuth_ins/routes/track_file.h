@@ -16,6 +16,7 @@
 // lon [, height [, heading]]: three, four or five of them.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <utility>
@@ -39,6 +40,11 @@ struct TrackOptions {
   // above which the data has a position jump: always an error. At high sample rates the
   // position noise alone implies noise / step: set it accordingly.
   double max_speed = 350.0;  // m/s, a fast aircraft
+  // Bounds on what is read, so that a wrong path (/dev/zero, a binary, an endless pipe) is a
+  // clear error instead of memory exhaustion: the file's size (a day at 10 Hz is about 50 MB)
+  // and one line's length (a row holds a few numbers). Tests lower them.
+  size_t max_bytes = size_t(128) << 20;  // 128 MiB
+  size_t max_line_bytes = 4096;
   // Copied into the spec.
   double smoothing_time = 0.0;  // s, see SampledRouteSpec
   SwaySpec sway;

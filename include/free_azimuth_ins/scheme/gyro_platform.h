@@ -49,7 +49,17 @@ struct GyroPlatformSpec {
   StabilisationSpec stabilisation;
   ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of rotvec_P (exchange.h)
   void validate(const std::string& prefix) const;
+  // RK4 substeps per loop step that resolve the pick-off loop and the bearing friction (their
+  // fastest rate times the substep at most 0.2); the work of a loop step grows with it.
+  double substeps(double loop_step) const;
+  // Throws ConfigError naming the setting that makes substeps(loop_step) exceed
+  // kMaxGyroSubsteps, with the largest value that fits at this loop step.
+  void validateStep(const std::string& prefix, double loop_step) const;
 };
+
+// The most substeps a loop step of the plant may take (about 10 us each): bounds the work
+// per step, so that a run can always be stopped within a fraction of a second.
+constexpr double kMaxGyroSubsteps = 10000;
 
 class GyroPlatform {
  public:

@@ -35,7 +35,16 @@ struct PendulumSensorsSpec {
   RandomSeed random;
   ExchangeOrder hand_on = ExchangeOrder::kStepPolynomial;  // of the angles (exchange.h)
   void validate(const std::string& prefix) const;
+  // Second-order dynamics: RK4 substeps per loop step (40 per period of the fastest mode,
+  // which for damping > 1 is wn (z + sqrt(z^2 - 1))); 0 at equilibrium.
+  double substeps(double loop_step) const;
+  // Throws ConfigError naming period when substeps(loop_step) exceeds kMaxPendulumSubsteps,
+  // with the shortest period that fits at this loop step.
+  void validateStep(const std::string& prefix, double loop_step) const;
 };
+
+// The most substeps a loop step of the pendulums may take: bounds the work per step.
+constexpr double kMaxPendulumSubsteps = 10000;
 
 // Equilibrium angles (theta, psi) for a specific force in platform axes.
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f_P);

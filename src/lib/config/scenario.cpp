@@ -25,6 +25,15 @@ void Scenario::validate() const {
   if (output_interval * loop_rate < 1.0 - 1e-9)
     throw ConfigError("output_interval", formatValue(output_interval),
                       "must be at least one loop step (" + formatValue(1.0 / loop_rate) + " s)");
+  {  // rows are written every round(output_interval * loop_rate) steps: no silent rounding
+    const double n_out = output_interval * loop_rate;
+    if (std::fabs(n_out - std::round(n_out)) > 1e-6 * std::max(1.0, n_out))
+      throw ConfigError("output_interval", formatValue(output_interval),
+                        "must be a whole number of loop steps (1/loop_rate = " +
+                            formatValue(1.0 / loop_rate) + " s): the nearest are " +
+                            formatValue(std::floor(n_out) / loop_rate) + " s and " +
+                            formatValue(std::ceil(n_out) / loop_rate) + " s");
+  }
   if (!std::isnan(g))
     requirePositive("scheme.g", g);
   requirePositive("scheme.H", H);
@@ -33,9 +42,11 @@ void Scenario::validate() const {
   PendulumSensorsSpec p = pendulum;
   p.g = schemeG();
   p.validate("scheme.pendulum");
+  p.validateStep("scheme.pendulum", loopStep());  // the work per loop step stays bounded
   GyroPlatformSpec gy = gyro;
   gy.H = H;
   gy.validate("scheme.gyro");
+  gy.validateStep("scheme.gyro", loopStep());
   requireRange("scheme.integrators.gain_error_12", integrator_gain_error_12, -0.5, 0.5);
   requireRange("scheme.integrators.gain_error_34", integrator_gain_error_34, -0.5, 0.5);
   integrator_random.validate("scheme.integrators.random");

@@ -1,6 +1,7 @@
 #include "free_azimuth_ins/config/scenario_yaml.h"
 #include "free_azimuth_ins/math/units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -76,6 +77,45 @@ std::string resolveTrackPath(const std::string& file, const std::string& source)
 
 // route: {type: track_file, file: ..., options}: the file read by loadTrackFile (track_file.h)
 // into a sampled route; its report lines become the scenario's notes.
+// route.past_end: a sampled or recorded route that ends before the scenario does (or starts
+// after t = 0) is an error, unless the scenario accepts the extrapolation explicitly.
+struct Coverage {
+  bool extrapolate = false;
+  std::string what;  // "route.samples" or "route.file", for messages
+};
+
+void readPastEnd(YamlMap& r, Coverage* cov) {
+  cov->extrapolate = r.choice("past_end", {"error", "extrapolate"}, "error") == "extrapolate";
+}
+
+// After validation (the samples are in order): the samples must span [0, duration].
+void checkCoverage(const YamlMap& top, const Coverage& cov, Scenario& sc) {
+  if (sc.route.kind != RouteConfig::Kind::kSamples || sc.route.samples.samples.empty())
+    return;
+  const double t0 = sc.route.samples.samples.front().t, t1 = sc.route.samples.samples.back().t;
+  const double tol = 1e-9 * std::max(1.0, sc.duration);
+  const std::string span = "t = " + formatValue(t0) + " to " + formatValue(t1) + " s";
+  std::string gap;
+  if (t1 < sc.duration - tol)
+    gap = "the last " + formatValue(sc.duration - t1) + " s (from " + formatValue(t1) +
+          " s to the duration " + formatValue(sc.duration) + " s)";
+  if (t0 > tol)
+    gap = "the first " + formatValue(t0) + " s" + (gap.empty() ? "" : " and " + gap);
+  if (gap.empty())
+    return;
+  if (cov.extrapolate) {
+    sc.notes.push_back(cov.what + ": samples cover " + span + "; " + gap +
+                       " extrapolated along the great circle at the end's speed and heading "
+                       "(route.past_end: extrapolate)");
+    return;
+  }
+  throw ConfigError(top.locate(cov.what) + ": " + cov.what, "samples covering " + span,
+                    "shorter than the scenario: " + gap +
+                        " would be extrapolated, not recorded; give samples over [0, duration], "
+                        "shorten duration, or set route.past_end: extrapolate to accept the "
+                        "extrapolation (then reported)");
+}
+
 void readTrackRoute(YamlMap& r, const SwaySpec& sway, Scenario& sc) {
   const std::string file = r.text("file", "");
   if (file.empty())
@@ -122,9 +162,13 @@ void readTrackRoute(YamlMap& r, const SwaySpec& sway, Scenario& sc) {
     sc.notes.push_back(path + ": " + line);
 }
 
-void readRoute(YamlMap& r, Scenario& sc) {
+void readRoute(YamlMap& r, Scenario& sc, Coverage* cov) {
   const std::string type =
       r.choice("type", {"legs", "samples", "track_file", "navsatfix_bag"}, "legs");
+  if (type == "samples" || type == "track_file") {
+    readPastEnd(r, cov);
+    cov->what = r.field(type == "samples" ? "samples" : "file");
+  }
   // A bag needs rosbag, which this library does not use: scripts/simulate converts it.
   if (type == "navsatfix_bag")
     r.fail("type", "navsatfix_bag",
@@ -180,7 +224,7 @@ void readRoute(YamlMap& r, Scenario& sc) {
         char* end = nullptr;
         const std::string& s = row[c].Scalar();
         v[c] = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0')
+        if (s.empty() || end != s.c_str() + s.size())  // a NUL inside is not the end
           throw ConfigError(r.where(row[c]) + ": " + r.field(f + "[" + std::to_string(c) + "]"),
                             "'" + s + "'", "must be a number");
       }
@@ -378,9 +422,10 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
   } else {
     top.node("scheme");
   }
+  Coverage coverage;
   {
     YamlMap r = top.map("route");
-    readRoute(r, sc);
+    readRoute(r, sc, &coverage);
   }
   if (top.has("initial")) {
     YamlMap i = top.map("initial");
@@ -429,6 +474,7 @@ Scenario loadScenarioText(const std::string& text, const std::string& source) {
   } catch (const ConfigError& e) {
     throw ConfigError(top.locate(e.field()) + ": " + e.field(), e.value(), e.expected());
   }
+  checkCoverage(top, coverage, sc);
   return sc;
 }
 

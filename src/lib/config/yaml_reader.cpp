@@ -19,23 +19,69 @@ std::string describe(const YAML::Node& n) {
 }
 }  // namespace
 
-YAML::Node parseYaml(const std::string& text, const std::string& source) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(
-        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        "the file", "is not valid YAML: " + e.msg);
+namespace {
+std::string at(const std::string& source, const YAML::Mark& m) {
+  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+// yaml-cpp keeps every pair of a mapping but node[key] finds the first, so a repeated key
+// would silently lose its later value: walk the whole document and reject repeats, naming both.
+void rejectDuplicateKeys(const YAML::Node& n, const std::string& source, const std::string& path) {
+  if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i)
+      rejectDuplicateKeys(n[i], source, path + "[" + std::to_string(i) + "]");
+    return;
   }
+  if (!n.IsMap())
+    return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar())
+      continue;
+    const std::string& k = kv.first.Scalar();
+    const std::string f = path.empty() ? k : path + "." + k;
+    const auto it = seen.find(k);
+    if (it != seen.end())
+      throw ConfigError(at(source, kv.first.Mark()) + ": " + f, "duplicate key '" + k + "'",
+                        "already given on line " + std::to_string(it->second.line + 1) + " (" +
+                            at(source, it->second) + "): give each key once");
+    seen.emplace(k, kv.first.Mark());
+    rejectDuplicateKeys(kv.second, source, f);
+  }
+}
+}  // namespace
+
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(at(source, e.mark), "the file", "is not valid YAML: " + e.msg);
+  }
+  rejectDuplicateKeys(root, source, "");
+  return root;
 }
 
 std::string readTextFile(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ConfigError(path, "the file", "cannot be opened for reading");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // Bounded, in blocks: a scenario is a few kB; /dev/zero or a pipe must not fill the memory.
+  std::string text;
+  char buf[1 << 14];
+  while (in) {
+    in.read(buf, sizeof buf);
+    const size_t n = static_cast<size_t>(in.gcount());
+    if (text.size() + n > kMaxScenarioBytes)
+      throw ConfigError(path, "the file",
+                        "is larger than " + std::to_string(kMaxScenarioBytes) +
+                            " bytes, the limit for a scenario (a scenario is a few kB; samples "
+                            "of a long track belong in a track file: route type track_file)");
+    text.append(buf, n);
+  }
+  if (in.bad())
+    throw ConfigError(path, "the file", "cannot be read");
+  return text;
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string source, std::string path)
@@ -109,7 +155,7 @@ double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
     fail(key, "'" + s + "'", "must be a finite number");
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end == s.c_str() || *end != '\0')
+  if (s.empty() || end != s.c_str() + s.size())  // all of it: a NUL inside is not an end
     fail(key, "'" + s + "'", "must be a number");
   if (!std::isfinite(v))
     fail(key, "'" + s + "'", "must be a finite number");

@@ -134,6 +134,26 @@ std::string lineList(const std::vector<int>& lines) {
   return s;
 }
 
+std::string bytes(size_t n) {
+  std::string s = std::to_string(n) + " bytes";
+  if (n >= (size_t(1) << 20) && n % (size_t(1) << 20) == 0)
+    s += " (" + std::to_string(n >> 20) + " MiB)";
+  return s;
+}
+std::string tooLarge(size_t max) {
+  return "is larger than " + bytes(max) +
+         ", the limit for a track file (a day logged at 10 Hz is about 50 MB): is it a track? "
+         "Split a longer log, or lower its rate";
+}
+std::string tooLong(size_t max) {
+  return "a line longer than " + bytes(max);
+}
+std::string lineRule(size_t max) {
+  return "a track row holds a few numbers (the limit is " + bytes(max) +
+         " per line): is this a text file of time, lat, lon? (a binary file, /dev/zero or "
+         "/dev/urandom is not)";
+}
+
 class Reader {
  public:
   Reader(const std::string& source, const TrackOptions& opt, const EarthModel& earth)
@@ -166,12 +186,16 @@ class Reader {
 };
 
 void Reader::splitLines(const std::string& text) {
+  if (text.size() > opt_.max_bytes)
+    throw ConfigError("track file", src_, tooLarge(opt_.max_bytes));
   size_t pos = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // UTF-8 byte order mark
   bool decided = false;
   for (int line = 1; pos < text.size(); ++line) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos)
       end = text.size();
+    if (end - pos > opt_.max_line_bytes)
+      throw ConfigError(at(line), tooLong(opt_.max_line_bytes), lineRule(opt_.max_line_bytes));
     std::string s = text.substr(pos, end - pos);
     pos = end + 1;
     s = trim(s.substr(0, s.find('#')));  // trim also takes the '\r' of CRLF
@@ -438,7 +462,10 @@ void TrackOptions::validate(const std::string& prefix) const {
 
 TrackLoadResult parseTrackText(const std::string& text, const std::string& source,
                                const TrackOptions& opt, const EarthModel& earth) {
-  return Reader(source, opt, earth).run(text);
+  TrackLoadResult r = Reader(source, opt, earth).run(text);
+  for (std::string& line : r.report)  // header names quoted from the file
+    line = visibleText(line);
+  return r;
 }
 
 TrackLoadResult loadTrackFile(const std::string& path, const TrackOptions& opt,
@@ -450,11 +477,36 @@ TrackLoadResult loadTrackFile(const std::string& path, const TrackOptions& opt,
   if (!in)
     throw ConfigError("track file", path,
                       std::string("must be a readable file (") + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // In blocks, bounded: a device or pipe that never ends stops at the first line or byte over
+  // the limits, not when memory runs out.
+  std::string text;
+  std::vector<char> buf(size_t(1) << 16);
+  size_t line_len = 0;
+  int line = 1;
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const size_t n = static_cast<size_t>(in.gcount());
+    if (n == 0)
+      break;
+    if (text.size() + n > opt.max_bytes)
+      throw ConfigError("track file", path, tooLarge(opt.max_bytes));
+    for (const char *p = buf.data(), *e = p + n; p < e;) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(e - p)));
+      line_len += static_cast<size_t>((nl ? nl : e) - p);
+      if (line_len > opt.max_line_bytes)
+        throw ConfigError(path + ":" + std::to_string(line), tooLong(opt.max_line_bytes),
+                          lineRule(opt.max_line_bytes));
+      if (!nl)
+        break;
+      ++line;
+      line_len = 0;
+      p = nl + 1;
+    }
+    text.append(buf.data(), n);
+  }
   if (in.bad())
     throw ConfigError("track file", path, "must be a readable file (read failed)");
-  return parseTrackText(text.str(), path, opt, earth);
+  return parseTrackText(text, path, opt, earth);
 }
 
 }  // namespace fai

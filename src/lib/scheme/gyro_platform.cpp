@@ -42,6 +42,65 @@ void GyroPlatformSpec::validate(const std::string& prefix) const {
   stabilisation.validate(prefix + ".stabilisation");
 }
 
+namespace {
+// The rates (1/s) the pick-off loop H e'' + kp e' + ki e = 0 and the friction reach, per
+// setting: viscous, coulomb (its slope at rest, coulomb / rate_scale), kp, ki.
+std::array<double, 4> stiffRates(const GyroPlatformSpec& g) {
+  const StabilisationSpec& st = g.stabilisation;
+  return {st.viscous_friction / g.H, st.coulomb_friction / (st.coulomb_rate_scale * g.H),
+          st.enabled ? st.kp / g.H : 0.0, st.enabled ? std::sqrt(st.ki / g.H) : 0.0};
+}
+constexpr double kSubstepRate = 0.2;  // fastest rate x substep
+}  // namespace
+
+double GyroPlatformSpec::substeps(double loop_step) const {
+  double rate = 0.0;
+  for (double r : stiffRates(*this))
+    rate += r;
+  return std::max(1.0, std::ceil(loop_step * rate / kSubstepRate));
+}
+
+void GyroPlatformSpec::validateStep(const std::string& prefix, double loop_step) const {
+  const double n = substeps(loop_step);
+  if (n <= kMaxGyroSubsteps)
+    return;
+  // Name the setting that contributes the fastest rate, with its largest value that fits
+  // (the others as given), and the loop rate that fits them all.
+  const std::array<double, 4> r = stiffRates(*this);
+  const int i = static_cast<int>(std::max_element(r.begin(), r.end()) - r.begin());
+  const double total = r[0] + r[1] + r[2] + r[3], others = total - r[i];
+  const double room = kMaxGyroSubsteps * kSubstepRate / loop_step - others;  // 1/s left
+  static const char* key[4] = {"viscous_friction", "coulomb_friction", "kp", "ki"};
+  static const char* unit[4] = {"N m s/rad", "N m", "N m/rad", "N m/(rad s)"};
+  const StabilisationSpec& st = stabilisation;
+  const double value[4] = {st.viscous_friction, st.coulomb_friction, st.kp, st.ki};
+  const double max_value[4] = {room * H, room * st.coulomb_rate_scale * H, room * H,
+                               room * room * H};
+  auto fits = [&](double v) {
+    GyroPlatformSpec g = *this;
+    double* field[4] = {&g.stabilisation.viscous_friction, &g.stabilisation.coulomb_friction,
+                        &g.stabilisation.kp, &g.stabilisation.ki};
+    *field[i] = v;
+    return g.substeps(loop_step) <= kMaxGyroSubsteps;
+  };
+  const std::string fix =
+      room > 0.0 ? std::string(key[i]) + " <= " + quotedBound(max_value[i], false, fits) + " " +
+                       unit[i] + " (the other settings as given)"
+                 : std::string("no value of ") + key[i] +
+                       " fits (the other settings alone are too stiff)";
+  const std::string rate = quotedBound(total / (kMaxGyroSubsteps * kSubstepRate), true,
+                                       [&](double f) { return substeps(1.0 / f) <= kMaxGyroSubsteps; });
+  throw ConfigError(prefix + ".stabilisation." + key[i], formatValue(value[i]),
+                    "too stiff for the loop step " + formatValue(loop_step) + " s (loop_rate " +
+                        formatValue(1.0 / loop_step) +
+                        " Hz): the pick-off loop and bearing friction reach " +
+                        quotedBound(total, true, [](double) { return true; }) + " 1/s, " +
+                        formatValue(n) + " RK4 substeps per loop step, above the " +
+                        formatValue(kMaxGyroSubsteps) + " allowed; at this loop rate " + fix +
+                        "; or raise loop_rate to at least " + rate + " Hz" +
+                        (i == 1 ? ", or coulomb_rate_scale" : "") + ", or scheme.H");
+}
+
 GyroPlatform::GyroPlatform(const GyroPlatformSpec& spec, const Quaterniond& q_PtoI0,
                            double loop_step, const Vector3d& N0)
     : spec_(spec),
@@ -51,14 +110,8 @@ GyroPlatform::GyroPlatform(const GyroPlatformSpec& spec, const Quaterniond& q_Pt
       integ_(Vector3d::Zero()) {
   spec_.validate("scheme.gyro");
   requirePositive("loop step", loop_step);
-  // The pick-off loop is H e'' + kp e' + ki e = 0 (plus friction): keep its fastest rate, and
-  // the friction's, well resolved by the internal RK4 substeps.
-  const StabilisationSpec& st = spec_.stabilisation;
-  double rate =
-      st.viscous_friction / spec_.H + st.coulomb_friction / (st.coulomb_rate_scale * spec_.H);
-  if (st.enabled)
-    rate += st.kp / spec_.H + std::sqrt(st.ki / spec_.H);
-  substeps_ = std::max(1, static_cast<int>(std::ceil(h_ * rate / 0.2)));
+  spec_.validateStep("scheme.gyro", loop_step);
+  substeps_ = static_cast<int>(spec_.substeps(loop_step));
   if (!N0.allFinite())
     throw ConfigError("gyro_platform initial moments", "non-finite", "finite");
   const Instrument which[3] = {Instrument::kGyroX, Instrument::kGyroY, Instrument::kGyroZ};

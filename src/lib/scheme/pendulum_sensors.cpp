@@ -26,6 +26,44 @@ void PendulumSensorsSpec::validate(const std::string& prefix) const {
   }
 }
 
+namespace {
+constexpr double kSubstepsPerPeriod = 40.0;
+// The fastest mode's rate over wn: 1 up to critical damping, z + sqrt(z^2 - 1) beyond (RK4 is
+// unstable above |lambda dt| = 2.78: the overdamped fast mode must be resolved too).
+double fastFactor(double z) { return z > 1.0 ? z + std::sqrt(z * z - 1.0) : 1.0; }
+}  // namespace
+
+double PendulumSensorsSpec::substeps(double loop_step) const {
+  if (dynamics != Dynamics::kSecondOrder)
+    return 0.0;
+  return std::max(1.0, std::ceil(loop_step / (period / (kSubstepsPerPeriod * fastFactor(damping)))));
+}
+
+void PendulumSensorsSpec::validateStep(const std::string& prefix, double loop_step) const {
+  const double n = substeps(loop_step);
+  if (n <= kMaxPendulumSubsteps)
+    return;
+  const double f = fastFactor(damping);
+  const std::string lo = quotedBound(loop_step * kSubstepsPerPeriod * f / kMaxPendulumSubsteps,
+                                     true, [&](double T) {
+                                       PendulumSensorsSpec p = *this;
+                                       p.period = T;
+                                       return p.substeps(loop_step) <= kMaxPendulumSubsteps;
+                                     });
+  const std::string hi =
+      quotedBound(kSubstepsPerPeriod * f / (period * kMaxPendulumSubsteps), true,
+                  [&](double rate) { return substeps(1.0 / rate) <= kMaxPendulumSubsteps; });
+  throw ConfigError(
+      prefix + ".period", formatValue(period),
+      "too short for the loop step " + formatValue(loop_step) + " s (loop_rate " +
+          formatValue(1.0 / loop_step) + " Hz): the second-order pendulums take " +
+          formatValue(kSubstepsPerPeriod) + " RK4 substeps per period" +
+          (damping > 1.0 ? " of their fast mode (damping " + formatValue(damping) + ")" : "") +
+          ", " + formatValue(n) + " per loop step, above the " +
+          formatValue(kMaxPendulumSubsteps) + " allowed; at this loop rate period >= " + lo +
+          " s; or raise loop_rate to at least " + hi + " Hz, or use dynamics: equilibrium");
+}
+
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f) {
   if (spec.model == PendulumSensorsSpec::Model::kSmallAngle)
     return Eigen::Vector2d(-f.y() / spec.g, f.x() / spec.g);  // (2.33)
@@ -36,6 +74,7 @@ PendulumSensors::PendulumSensors(const PendulumSensorsSpec& spec, double loop_st
     : spec_(spec), h_(loop_step) {
   spec_.validate("scheme.pendulum");
   requirePositive("loop step", loop_step);
+  spec_.validateStep("scheme.pendulum", loop_step);
   noise_[0] = NoiseProcess(spec_.noise[0], h_, spec_.random, Instrument::kPendulum7);
   noise_[1] = NoiseProcess(spec_.noise[1], h_, spec_.random, Instrument::kPendulum8);
 }
@@ -75,7 +114,7 @@ PendulumAngles PendulumSensors::update(const PlatformState& platform, const Vehi
     }
     now = angle_;
     // Linear pendulum about the moving equilibrium, RK4 through the Gauss nodes to the end.
-    const int n_sub = std::max(1, static_cast<int>(std::ceil(h_ / (spec_.period / 40.0))));
+    const int n_sub = static_cast<int>(spec_.substeps(h_));  // bounded by validateStep
     // State (angle, rate).
     auto f = [&](double s, const Eigen::Vector4d& y) {
       Eigen::Vector4d d;
