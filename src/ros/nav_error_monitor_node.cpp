@@ -70,6 +70,13 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
     csv_.reset(new ResultsCsv(output_dir_ + "/results.csv"));
   }
   consumer_acks_.start(nh_, recorder_, &mutex_, [this] { maybeShutdown(); });
+  // Separate processes: a node that dies or freezes is named from its heartbeats (roscpp keeps
+  // counting a dead publisher's link until TCP times out). One process composed: nothing to.
+  if (!composed_)
+    heartbeats_.start(nh_,
+                      {"vehicle_motion", "gyro_platform", "pendulum_sensors",
+                       "correction_integrators", "navigation_computer"},
+                      &mutex_);
   watch_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), &NavErrorMonitorNode::onWatch, this);
   finishSetup();
   start_wall_ = last_print_ = ros::WallTime::now();
@@ -160,6 +167,7 @@ void NavErrorMonitorNode::finish(bool interrupted, const std::string& note) {
   info.wall_time = (ros::WallTime::now() - start_wall_).toSec();
   info.interrupted = interrupted;
   info.note = note;
+  info.failed_node = failed_node_;
   if (csv_) {
     csv_->flush();
     writeSummary(output_dir_ + "/summary.yaml", info, stats_);
@@ -191,10 +199,50 @@ void NavErrorMonitorNode::maybeShutdown() {
   }
 }
 
+// No heartbeat for this long (wall s; the nodes beat at 4 Hz) names a node as silent.
+constexpr double kHeartbeatTimeout = 3.0;
+
 void NavErrorMonitorNode::onWatch(const ros::WallTimerEvent&) {
+  // The master, once a second, outside the lock (an XML-RPC call): a refused connection fails
+  // at once. Without it no node can connect or look anything up, and roslaunch ends the run.
+  const bool check_master = !composed_ && !finished_ && (++watch_ticks_ % 2 == 0);
+  const bool master_ok = !check_master || ros::master::check();
   const std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (finished_)
     return maybeShutdown();
+  if (!master_ok)
+    return endRun("master", "the ROS master (" + ros::master::getURI() +
+                                ") stopped answering: it was killed or has exited");
+  // A silent node: gone -> end the run now; stopped or not answering -> reported now, and the
+  // run ends when the loop has stopped (below), naming it rather than the nodes behind it.
+  silent_now_.clear();
+  if (!composed_) {
+    for (const auto& s : heartbeats_.silent(kHeartbeatTimeout)) {
+      if (silent_reported_.insert(s.node).second)
+        ROS_ERROR("nav_error_monitor: %s", s.text.c_str());
+      // Gone: the run ends at the next watch (0.5 s), after /diagnostics have said so.
+      if (s.process == Heartbeats::Process::kGone && s.node == silent_node_ &&
+          silent_now_.empty() && gone_seen_)
+        return endRun(s.node, s.text);
+      if (silent_now_.empty()) {
+        gone_seen_ = s.process == Heartbeats::Process::kGone;
+        silent_now_ = s.text;
+        silent_node_ = s.node;
+      }
+    }
+    if (silent_now_.empty()) {
+      silent_node_.clear();
+      gone_seen_ = false;
+    }
+    for (auto it = silent_reported_.begin(); it != silent_reported_.end();) {
+      if (heartbeats_.silentFor(*it) > kHeartbeatTimeout) {
+        ++it;
+      } else {
+        ROS_WARN("nav_error_monitor: %s answers again", it->c_str());
+        it = silent_reported_.erase(it);
+      }
+    }
+  }
   if (!exit_on_stall_)
     return;
   // After the watchdog's report, end the run with what we have rather than hang.
@@ -205,9 +253,33 @@ void NavErrorMonitorNode::onWatch(const ros::WallTimerEvent&) {
     return;
   }
   if ((ros::WallTime::now() - stall_since_).toSec() > 2.0 * stallTimeout()) {
+    if (!silent_now_.empty())
+      return endRun(silent_node_, silent_now_ + "; the loop has stopped: " + waiting);
     ROS_ERROR("nav_error_monitor: the loop has stopped: %s; ending the run", waiting.c_str());
     finish(true, "stalled: " + waiting);
     fatal("the loop has stopped: " + waiting);
+  }
+}
+
+void NavErrorMonitorNode::endRun(const std::string& node, const std::string& why) {
+  ROS_ERROR("nav_error_monitor: %s; ending the run", why.c_str());
+  failed_node_ = node;
+  finish(true, why);
+  fatal(why);
+}
+
+void NavErrorMonitorNode::addDiagnostics(diagnostic_msgs::DiagnosticStatus* st) const {
+  auto kv = [st](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue x;
+    x.key = k;
+    x.value = v;
+    st->values.push_back(x);
+  };
+  kv("silent node", silent_now_);
+  kv("failed node", failed_node_);
+  if (!silent_now_.empty() && !failed()) {
+    st->level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    st->message = silent_now_;
   }
 }
 

@@ -1,10 +1,13 @@
 #include "free_azimuth_ins/ros/suite_node.h"
 
+#include <unistd.h>
+
 #include <limits>
 
 #include <ros/callback_queue.h>
 
 #include "free_azimuth_ins/config/scenario_yaml.h"
+#include "free_azimuth_ins/ros/heartbeats.h"
 #include "free_azimuth_ins/ros/node_params.h"
 
 namespace fai {
@@ -129,6 +132,41 @@ void SuiteNode::reject(const std::string& why) {
                     rejected_);
 }
 
+std::string SuiteNode::ownerOf(const std::string& topic) const {
+  // Each loop topic has one publisher, the block named here (a replacement block takes the C++
+  // node's name, scripts/correction_integrators.py); replays read rosbag play's messages.
+  static const std::map<std::string, std::string> owners = {
+      {topics::kTruth, "vehicle_motion"},
+      {topics::kTruthSample, "vehicle_motion"},
+      {topics::kPlatform, "gyro_platform"},
+      {topics::kPlatformSample, "gyro_platform"},
+      {topics::kPendulums, "pendulum_sensors"},
+      {topics::kPendulumsSample, "pendulum_sensors"},
+      {topics::kMoments, "correction_integrators"},
+      {topics::kMomentsSample, "correction_integrators"},
+      {topics::kNav, "navigation_computer"},
+      {topics::kNavSample, "navigation_computer"},
+      {topics::kCourse, "nav_error_monitor"},
+  };
+  const auto it = owners.find(topic);
+  if (exit_when_done_ || it == owners.end())
+    return "";
+  if (composed_)  // roscpp delivery inside the composed process (immediate_delivery false)
+    return ros::this_node::getName();
+  return ros::names::append(ros::this_node::getNamespace(), it->second);
+}
+
+void SuiteNode::rejectForeign(const std::string& publisher, const std::string& owner, int64_t step,
+                              const std::string& topic, int64_t next) {
+  ++foreign_;
+  last_foreign_ = publisher;
+  const std::string when =
+      step > next ? "a step from the future, " : (step == next ? "" : "an old step, ");
+  reject("step " + std::to_string(step) + " on " + topic + " from " + publisher + ", not from " +
+         owner + " (the block that publishes it): a publisher outside the suite (" + when +
+         "next expected step " + std::to_string(next) + "), not a lost message");
+}
+
 void SuiteNode::fatal(const std::string& why) {
   if (failed_)
     return;
@@ -240,6 +278,12 @@ void SuiteNode::onHealthTimer(const ros::WallTimerEvent&) {
   kv("rejected messages", std::to_string(rejected_));
   kv("last rejection", last_rejection_);
   kv("waiting for", waiting);
+  kv("foreign messages", std::to_string(foreign_));  // of the rejected, from outside the suite
+  kv("last foreign publisher", last_foreign_);
+  // The heartbeat's owner, so that nav_error_monitor can tell a dead process from a frozen one.
+  static const std::string host = Heartbeats::thisHost();
+  kv("pid", std::to_string(::getpid()));
+  kv("host", host);
   addDiagnostics(&st);
   a.status.push_back(st);
   diag_pub_.publish(a);

@@ -7,7 +7,14 @@
   navigation_computer: the NaN and the repeat are rejected, counted on /diagnostics and not
   used; the gap stops the node with its reason;
 - a node of the loop killed mid-run: the others report which input stopped within seconds,
-  the run ends and results.csv and summary.yaml keep what was computed.
+  the run ends and results.csv and summary.yaml keep what was computed;
+- separate mode, the monitor's heartbeat watch (the nodes' /diagnostics at 4 Hz): gyro_platform
+  killed with SIGKILL is named (console, /diagnostics, summary.yaml failed_node) within seconds
+  as gone, pendulum_sensors stopped with SIGSTOP as frozen;
+- a publisher outside the suite on integrators/moments (a step from the future): rejected and
+  counted as foreign by its consumers, not taken for a lost message; the run completes with the
+  library's results. (A lone navigation_computer is fed by an injector named
+  correction_integrators, the topic's owner: a publisher under another name is foreign.)
 """
 import os
 import signal
@@ -81,109 +88,285 @@ def moments(step, n12=0.0):
     return m
 
 
+class Injector:
+    """A publisher of CorrectionMoments on /integrators/moments in its own process, under the
+    node name of the topic's owner (correction_integrators): the nodes take only the owner's
+    messages. Commands on stdin: "<step> <N12>" publishes one."""
+
+    def __init__(self, name="correction_integrators"):
+        self.p = subprocess.Popen([sys.executable, os.path.abspath(__file__), "--inject", name],
+                                  stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        line = self.p.stdout.readline()
+        while line and line.strip() not in ("ready", "no subscriber"):
+            line = self.p.stdout.readline()
+        if line.strip() != "ready":
+            raise AssertionError("the injector did not connect: %r" % line)
+
+    def send(self, step, n12=0.0):
+        self.p.stdin.write("%d %r\n" % (step, n12))
+        self.p.stdin.flush()
+        while self.p.stdout.readline().strip() not in ("sent", ""):
+            pass
+
+    def close(self):
+        if self.p.poll() is None:
+            self.p.stdin.close()
+            self.p.wait(timeout=10)
+
+
+def inject_main(name):
+    rospy.init_node(name)
+    pub = rospy.Publisher("/integrators/moments", CorrectionMoments, queue_size=10)
+    end = time.time() + 20
+    while pub.get_num_connections() < 1 and time.time() < end:
+        time.sleep(0.05)
+    time.sleep(0.5)  # the subscriber's side of the connection (rospy has no way to ask)
+    print("ready" if pub.get_num_connections() >= 1 else "no subscriber", flush=True)
+    for line in sys.stdin:
+        step, n12 = line.split()
+        pub.publish(moments(int(step), float(n12)))
+        print("sent", flush=True)
+
+
+def wait(cond, t=5.0):
+    end = time.time() + t
+    while time.time() < end and not cond():
+        time.sleep(0.05)
+    return cond()
+
+
+def last_status(diag, node):
+    for a in reversed(diag):
+        for s in a.status:
+            if s.name == "free_azimuth_ins: " + node:
+                return s, {kv.key: kv.value for kv in s.values}
+    return None, {}
+
+
 class MessageFaults(unittest.TestCase):
-    def test_nan_repeat_and_gap(self):
+    def test_nan_repeat_foreign_and_gap(self):
         rospy.set_param("/free_azimuth_ins/scenario", SHORT)
         solutions, diag = [], []
         rospy.Subscriber("/nav/solution", NavigationSolution, solutions.append)
         rospy.Subscriber("/diagnostics", DiagnosticArray, diag.append)
-        pub = rospy.Publisher("/integrators/moments", CorrectionMoments, queue_size=10)
+        foreign = rospy.Publisher("/integrators/moments", CorrectionMoments, queue_size=10)
         node = subprocess.Popen([util.library_binary("navigation_computer"),
                                  "__name:=navigation_computer", "_sample_subscribers:=0",
                                  "_stall_timeout:=100.0"], stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True)
+        inj = None
         try:
-            end = time.time() + 20
-            while pub.get_num_connections() < 1 and time.time() < end:
-                time.sleep(0.05)
-            self.assertGreaterEqual(pub.get_num_connections(), 1, "navigation_computer not up")
-            time.sleep(0.5)
+            inj = Injector()
+            self.assertTrue(wait(lambda: foreign.get_num_connections() >= 1, 20),
+                            "navigation_computer not up")
+            time.sleep(0.5)  # its side of the test's connection
 
-            def last_status():
-                for a in reversed(diag):
-                    for s in a.status:
-                        if s.name == "free_azimuth_ins: navigation_computer":
-                            return s, {kv.key: kv.value for kv in s.values}
-                return None, {}
+            def status():
+                return last_status(diag, "navigation_computer")
 
-            def wait(cond, t=5.0):
-                end = time.time() + t
-                while time.time() < end and not cond():
-                    time.sleep(0.05)
-                return cond()
-
-            pub.publish(moments(0, n12=float("nan")))
-            self.assertTrue(wait(lambda: last_status()[1].get("rejected messages") == "1"),
+            inj.send(0, float("nan"))
+            self.assertTrue(wait(lambda: status()[1].get("rejected messages") == "1"),
                             "the NaN was not reported on /diagnostics")
-            s, kv = last_status()
+            s, kv = status()
             self.assertEqual(s.level, s.WARN)
             self.assertIn("N12", kv["last rejection"])
             self.assertIn("step 0", kv["last rejection"])
             self.assertFalse([m for m in solutions if m.step == 1], "a NaN was used")
 
-            pub.publish(moments(0))  # the valid message for the same step is taken
+            inj.send(0)  # the valid message for the same step is taken
             self.assertTrue(wait(lambda: [m for m in solutions if m.step == 1]))
             self.assertTrue(all(abs(m.lat) < 1.6 for m in solutions if m.step == 1))
 
-            pub.publish(moments(0))  # again: a repeated step, time going backwards
-            self.assertTrue(wait(lambda: last_status()[1].get("rejected messages") == "2"))
-            self.assertIn("repeated step", last_status()[1]["last rejection"])
+            inj.send(0)  # again: a repeated step, time going backwards
+            self.assertTrue(wait(lambda: status()[1].get("rejected messages") == "2"))
+            self.assertIn("repeated step", status()[1]["last rejection"])
 
-            pub.publish(moments(5))  # steps 1..4 lost: a gap stops the node
+            # A step from the future from outside the suite (this test's node): rejected and
+            # counted as foreign, not a lost message -- the node goes on.
+            foreign.publish(moments(9))
+            self.assertTrue(wait(lambda: status()[1].get("foreign messages") == "1"),
+                            "the foreign message was not counted on /diagnostics")
+            kv = status()[1]
+            self.assertEqual(kv["rejected messages"], "3")
+            self.assertIn("/node_faults_test", kv["last foreign publisher"])
+            self.assertIn("a step from the future", kv["last rejection"])
+            self.assertIn("not a lost message", kv["last rejection"])
+            self.assertIsNone(node.poll(), "a foreign message stopped the node")
+            inj.send(1)  # the owner's next step is still taken
+            self.assertTrue(wait(lambda: [m for m in solutions if m.step == 2]))
+
+            inj.send(5)  # the owner's steps 2..4 lost: a gap stops the node
             node.wait(timeout=10)
             out = node.stdout.read()
             self.assertEqual(node.returncode, 1, out)
-            self.assertIn("message gap on integrators/moments: expected step 1, got step 5",
+            self.assertIn("message gap on integrators/moments: expected step 2, got step 5",
                           out)
         finally:
+            if inj:
+                inj.close()
             if node.poll() is None:
                 node.kill()
 
 
-class NodeDisappears(unittest.TestCase):
-    def test_a_killed_node_is_named_and_results_stay(self):
-        out = tempfile.mkdtemp(prefix="fai_disappear_")
-        launch = subprocess.Popen(
-            ["roslaunch", "free_azimuth_ins", "simulate.launch", "scenario:=" + LONG,
-             "composed:=false", "output_dir:=" + out],
+class SeparateRun:
+    """simulate.launch in separate processes on the test's master, with /diagnostics kept."""
+
+    def __init__(self, scenario, *args):
+        self.out = tempfile.mkdtemp(prefix="fai_faults_")
+        self.csv = os.path.join(self.out, "results.csv")
+        self.summary = os.path.join(self.out, "summary.yaml")
+        self.diag = []
+        self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.diag.append)
+        self.launch = subprocess.Popen(
+            ["roslaunch", "free_azimuth_ins", "simulate.launch", "scenario:=" + scenario,
+             "composed:=false", "output_dir:=" + self.out] + list(args),
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
             start_new_session=True)
+
+    def rows(self):
+        return sum(1 for _ in open(self.csv)) - 1 if os.path.exists(self.csv) else -1
+
+    def wait_rows(self, n, timeout=90):
+        return wait(lambda: self.rows() >= n, timeout)
+
+    def pid(self, node):
+        """The node's pid, from its heartbeat (the pid key of its /diagnostics status)."""
+        wait(lambda: last_status(self.diag, node)[1].get("pid"), 10)
+        return int(last_status(self.diag, node)[1]["pid"])
+
+    def log(self):
+        self.launch.wait(timeout=60)
+        return self.launch.stdout.read()
+
+    def close(self):
+        self.sub.unregister()
+        if self.launch.poll() is None:
+            os.killpg(self.launch.pid, signal.SIGINT)
+            self.launch.wait(timeout=30)
+
+
+class NodeDisappears(unittest.TestCase):
+    def test_a_killed_node_is_named_and_results_stay(self):
+        run = SeparateRun(LONG)
         try:
-            csv = os.path.join(out, "results.csv")
-            end = time.time() + 60
-            while time.time() < end and (not os.path.exists(csv) or
-                                         sum(1 for _ in open(csv)) < 5):
-                time.sleep(0.2)
-            self.assertTrue(os.path.exists(csv), "the run did not start")
+            self.assertTrue(run.wait_rows(4), "the run did not start")
             subprocess.run(["rosnode", "kill", "/pendulum_sensors"], check=True,
                            stdout=subprocess.DEVNULL)
             killed = time.time()
-            summary = os.path.join(out, "summary.yaml")
-            self.assertTrue(util.wait_for_file(summary, 40, newer_than=killed),
+            self.assertTrue(util.wait_for_file(run.summary, 40, newer_than=killed),
                             "no summary after the node was killed")
             reported_after = time.time() - killed
-            s = util.read_summary(summary)
+            s = util.read_summary(run.summary)
             self.assertEqual(s["interrupted"], "true")
-            self.assertIn("stalled", s["note"])
-            self.assertIn("pendulum", s["note"])  # names the missing input and its node
-            self.assertIn("nothing publishes", s["note"])
+            self.assertEqual(s.get("failed_node"), "pendulum_sensors", s)
+            self.assertIn("pendulum_sensors stopped answering", s["note"])
+            self.assertIn("its process is gone", s["note"])
             self.assertLess(reported_after, 30.0)
-            rows = sum(1 for _ in open(csv)) - 1
+            rows = run.rows()
             self.assertGreater(rows, 3)
             self.assertEqual(int(s["samples"]), rows)  # the summary matches what is on disk
-            launch.wait(timeout=30)
-            log = launch.stdout.read()
-            self.assertIn("nothing publishes /pendulums/angles", log)  # the integrators say so
+            self.assertIn("nav_error_monitor: pendulum_sensors stopped answering", run.log())
         finally:
-            if launch.poll() is None:
-                os.killpg(launch.pid, signal.SIGINT)
-                launch.wait(timeout=30)
+            run.close()
 
 
-class NodeFaults(StartupErrors, MessageFaults, NodeDisappears):
+class NodeDiagnosis(unittest.TestCase):
+    """The monitor names the node that died or froze, from the heartbeats."""
+
+    def monitor_says(self, run, text, timeout):
+        """Waits for the monitor's /diagnostics to hold `text` (its message or a value)."""
+        def found():
+            s, kv = last_status(run.diag, "nav_error_monitor")
+            return s is not None and any(text in v for v in [s.message] + list(kv.values()))
+        return wait(found, timeout)
+
+    def test_sigkill_names_gyro_platform(self):
+        run = SeparateRun(LONG)
+        try:
+            self.assertTrue(run.wait_rows(4), "the run did not start")
+            pid = run.pid("gyro_platform")
+            os.kill(pid, signal.SIGKILL)
+            killed = time.time()
+            # Heartbeat timeout 3 s + the 0.5 s watch; 15 s leaves room for a loaded machine.
+            self.assertTrue(util.wait_for_file(run.summary, 15, newer_than=killed),
+                            "no summary within 15 s of the SIGKILL")
+            after = time.time() - killed
+            s = util.read_summary(run.summary)
+            self.assertEqual(s["interrupted"], "true")
+            self.assertEqual(s.get("failed_node"), "gyro_platform", s)
+            self.assertIn("gyro_platform stopped answering (no heartbeat for", s["note"])
+            self.assertIn("its process is gone", s["note"])
+            self.assertNotIn("vehicle_motion", s["note"])
+            self.assertGreater(after, 2.5)  # not before the heartbeat timeout
+            self.assertTrue(self.monitor_says(run, "gyro_platform stopped answering", 5),
+                            "the monitor's /diagnostics do not name gyro_platform")
+            self.assertEqual(last_status(run.diag, "nav_error_monitor")[0].level,
+                             2)  # ERROR
+            self.assertIn("nav_error_monitor: gyro_platform stopped answering", run.log())
+        finally:
+            run.close()
+
+    def test_sigstop_names_pendulum_sensors_frozen(self):
+        run = SeparateRun(LONG)
+        pid = None
+        try:
+            self.assertTrue(run.wait_rows(4), "the run did not start")
+            pid = run.pid("pendulum_sensors")
+            os.kill(pid, signal.SIGSTOP)
+            stopped = time.time()
+            self.assertTrue(self.monitor_says(run, "pendulum_sensors stopped answering", 10),
+                            "the monitor does not name the frozen node on /diagnostics")
+            s, kv = last_status(run.diag, "nav_error_monitor")
+            self.assertIn("stopped (SIGSTOP", kv["silent node"])
+            self.assertIn("frozen", kv["silent node"])
+            # The run ends when the loop has stopped (2 x stall_timeout), naming the node.
+            self.assertTrue(util.wait_for_file(run.summary, 40, newer_than=stopped),
+                            "no summary after the node froze")
+            s = util.read_summary(run.summary)
+            self.assertEqual(s.get("failed_node"), "pendulum_sensors", s)
+            self.assertIn("pendulum_sensors stopped answering", s["note"])
+            self.assertIn("frozen", s["note"])
+        finally:
+            if pid:
+                os.kill(pid, signal.SIGCONT)
+            run.close()
+
+    def test_foreign_future_step_is_rejected_and_the_run_completes(self):
+        library = util.run_library(SHORT)
+        # Paced at 20x (6 s of wall time) so that the message arrives mid-run.
+        run = SeparateRun(SHORT, "realtime_factor:=20")
+        try:
+            pub = rospy.Publisher("/integrators/moments", CorrectionMoments, queue_size=10)
+            self.assertTrue(run.wait_rows(1), "the run did not start")
+            # Both consumers of the topic connected to this foreign publisher.
+            self.assertTrue(wait(lambda: pub.get_num_connections() >= 2, 10))
+            time.sleep(0.5)  # their side of the connections (rospy cannot ask)
+            last = util.scenario_steps(SHORT)[0]
+            pub.publish(moments(last - 10))  # far ahead of the run: a step from the future
+            for node in ("gyro_platform", "navigation_computer"):
+                self.assertTrue(
+                    wait(lambda: last_status(run.diag, node)[1].get("foreign messages") == "1",
+                         10), node + " did not count the foreign message")
+                kv = last_status(run.diag, node)[1]
+                self.assertIn("/node_faults_test", kv["last foreign publisher"])
+                self.assertIn("a step from the future", kv["last rejection"])
+            self.assertTrue(util.wait_for_file(run.summary, 90), "the run did not end")
+            s = util.read_summary(run.summary)
+            self.assertEqual(s["interrupted"], "false", s)
+            self.assertTrue(util.same_file(run.csv, os.path.join(library, "results.csv")),
+                            "results differ from the library's")
+            pub.unregister()
+        finally:
+            run.close()
+
+
+class NodeFaults(StartupErrors, MessageFaults, NodeDisappears, NodeDiagnosis):
     """All of the above (rostest runs one class)."""
 
 
 if __name__ == "__main__":
+    if len(sys.argv) > 2 and sys.argv[1] == "--inject":
+        inject_main(sys.argv[2])
+        sys.exit(0)
     rospy.init_node("node_faults_test")
     rostest.rosrun(util.PKG, "node_faults", NodeFaults, sys.argv)

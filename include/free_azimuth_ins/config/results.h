@@ -57,6 +57,7 @@ struct SummaryInfo {
   double wall_time = 0.0;
   bool interrupted = false;
   std::string note;
+  std::string failed_node;  // the node (or "master") that stopped the run, when one was named
   // The constants the run used, auto values resolved (scheme g = earth.j, k = H g / R (2.48)),
   // so that reports need not guess them: written as the summary's earth, scheme and navigation
   // sections when set (setScenario()).

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "free_azimuth_ins/config/results.h"
+#include "free_azimuth_ins/ros/heartbeats.h"
 #include "free_azimuth_ins/ros/suite_node.h"
 #include "free_azimuth_ins/scheme/nav_error_monitor.h"
 
@@ -23,12 +24,21 @@ class NavErrorMonitorNode : public SuiteNode {
 
  protected:
   std::string waitingFor() const override;
+  void addDiagnostics(diagnostic_msgs::DiagnosticStatus* status) const override;
 
  private:
   void processSamples();
   void processCourse();
   void finish(bool interrupted, const std::string& note);
   void onWatch(const ros::WallTimerEvent&);
+  // Ends the run because `node` (or the master) stopped: summary.yaml names it.
+  void endRun(const std::string& node, const std::string& why);
+  // Separate processes: the other nodes' heartbeats (heartbeats.h) and the master.
+  Heartbeats heartbeats_;
+  std::set<std::string> silent_reported_;
+  std::string silent_now_, silent_node_, failed_node_;  // silent_now_: its text
+  int watch_ticks_ = 0;
+  bool gone_seen_ = false;  // silent_node_'s process was gone at the last watch
 
   StepQueue<VehicleTruth> truth_q_;
   StepQueue<PlatformState> platform_q_;

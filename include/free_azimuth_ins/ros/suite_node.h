@@ -108,13 +108,23 @@ class SuiteNode {
   static std::string publisherNote(const ros::Subscriber& s) { return publisherNote(StepInput(s)); }
   // Extra key/values for /diagnostics.
   virtual void addDiagnostics(diagnostic_msgs::DiagnosticStatus* /*status*/) const {}
-  // Subscribes `topic` into `q`: each message is checked (finite, next in sequence) and pushed,
-  // then `then` runs; a rejected message is counted and dropped, a gap stops the node.
+  // Subscribes `topic` into `q`: each message is checked (from the topic's owner, finite, next
+  // in sequence) and pushed, then `then` runs; a rejected message is counted and dropped, a gap
+  // in the owner's stream stops the node. In separate processes roscpp names each message's
+  // publisher (connection header "callerid"): one that is not the block owning the topic
+  // (ownerOf) is outside the suite, and its message is rejected whatever its step -- a step
+  // from the future there is not a lost message. The composed process's in-process bus only
+  // carries the suite's own messages (nothing outside the process reaches it).
   template <class Msg, class T>
   StepInput subscribeSteps(const std::string& topic, StepQueue<T>* q, int queue,
                            std::function<void()> then) {
-    auto callback = [this, q, then](const typename Msg::ConstPtr& m) {
+    const std::string owner = ownerOf(topic);
+    auto callback = [this, q, then, owner](const typename Msg::ConstPtr& m,
+                                           const std::string& publisher) {
       const std::lock_guard<std::recursive_mutex> lock(mutex_);
+      if (!owner.empty() && !publisher.empty() && publisher != owner)
+        return rejectForeign(publisher, owner, static_cast<int64_t>(m->step), q->topic(),
+                             q->nextExpected());
       T value;
       std::string bad, why;
       if (!fromMsg(*m, &value, &bad))
@@ -130,17 +140,26 @@ class SuiteNode {
     if (bus_) {  // the composed process: in-process delivery (lockstep.h)
       const std::string resolved = nh_.resolveName(topic);
       bus_->subscribe(resolved, [callback](const boost::shared_ptr<const void>& p) {
-        callback(boost::static_pointer_cast<const Msg>(p));
+        callback(boost::static_pointer_cast<const Msg>(p), std::string());
       });
       return StepInput(resolved, bus_);
     }
     ros::SubscribeOptions so;
-    so.template init<Msg>(topic, queue, callback);
+    so.template initByFullCallbackType<const ros::MessageEvent<Msg const>&>(
+        topic, queue, [callback](const ros::MessageEvent<Msg const>& e) {
+          callback(e.getConstMessage(), e.getPublisherName());
+        });
     so.callback_queue = data_queue_;  // null: the node handle's queue
     // The loop is a chain of small messages, each waiting for the last: no Nagle delays.
     so.transport_hints = ros::TransportHints().tcpNoDelay();
     return StepInput(nh_.subscribe(so));
   }
+  // The node name that publishes `topic` in this run ("" when any publisher is accepted: a
+  // replay, whose inputs come from rosbag play, or a topic outside the table).
+  std::string ownerOf(const std::string& topic) const;
+  // A message from a publisher other than the topic's owner: rejected and counted.
+  void rejectForeign(const std::string& publisher, const std::string& owner, int64_t step,
+                     const std::string& topic, int64_t next);
   // Sample steps (every output_interval, and the last).
   bool isSample(int64_t step) const { return samples_.contains(step); }
 
@@ -201,8 +220,8 @@ class SuiteNode {
   int64_t seen_step_ = -1;
   int64_t first_progress_step_ = -1;  // replays: where the pace report starts
   ros::WallTime first_progress_wall_;
-  long rejected_ = 0;
-  std::string last_rejection_, fatal_reason_;
+  long rejected_ = 0, foreign_ = 0;  // foreign_: of rejected_, from outside the suite
+  std::string last_rejection_, fatal_reason_, last_foreign_;
   bool failed_ = false, stall_reported_ = false;
 };
 

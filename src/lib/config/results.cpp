@@ -158,6 +158,8 @@ void writeSummary(const std::string& path, const SummaryInfo& info, const RunSta
   }
   if (!info.note.empty())
     text("note", info.note);
+  if (!info.failed_node.empty())
+    text("failed_node", info.failed_node);
   out << YAML::EndMap;
   if (!out.good())
     throw std::runtime_error("cannot write " + path + ": " + out.GetLastError());
