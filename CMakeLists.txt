@@ -173,6 +173,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_node_param_tables test/test_node_param_tables.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_node_param_tables free_azimuth_ins_ros gtest_main)
+  # Library structs <-> messages: lossless, finite-checked (links the ROS layer; no roscore).
+  catkin_add_gtest(test_messages test/test_messages.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_messages free_azimuth_ins_ros gtest_main)
 endif()
 
 # --- visualisation (issue 4) ---
