@@ -44,16 +44,19 @@ def output_interval():
 DERIVED = {
     "vehicle_motion": {"clock_period": 1.0,  # as fast as possible: 1 s of simulated time
                        "truth_subscribers": 2,  # gyro_platform, pendulum_sensors
-                       "sample_subscribers": 1},  # nav_error_monitor
+                       "sample_subscribers": 1,  # nav_error_monitor
+                       "tf_interval": output_interval()},  # the sample steps
     "gyro_platform": {"joint_state_interval": output_interval(),
                       "state_subscribers": 1,  # pendulum_sensors
-                      "sample_subscribers": 1},
+                      "sample_subscribers": 1,
+                      "tf_interval": output_interval()},
     "pendulum_sensors": {"joint_state_interval": output_interval(),
                          "angles_subscribers": 1,  # correction_integrators
                          "sample_subscribers": 1},
     "correction_integrators": {"moments_subscribers": 2,  # plant, navigation computer
                                "sample_subscribers": 1},
-    "navigation_computer": {"solution_subscribers": 0, "sample_subscribers": 1},
+    "navigation_computer": {"solution_subscribers": 0, "sample_subscribers": 1,
+                            "tf_interval": output_interval()},
     "nav_error_monitor": {},
     "platform_visualizer": {"base_frame": "base_link", "platform_frame": "platform"},
 }
