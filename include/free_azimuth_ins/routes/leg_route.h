@@ -29,7 +29,6 @@ struct LegSpec {
   double by_height = kUnset;       // m, instead of to_height: the change (climb)
   double climb_rate = kUnset;      // m/s (> 0): the vertical speed of a climb or descent
 };
-const char* legTypeName(LegSpec::Type t);
 // Accepted heights above the ellipsoid: from below the Dead Sea to the edge of space.
 constexpr double kMinHeight = -500.0, kMaxHeight = 100000.0;
 

@@ -26,22 +26,6 @@ double headingOf(const Matrix3d& C_FtoE) {
 
 }  // namespace
 
-const char* legTypeName(LegSpec::Type t) {
-  switch (t) {
-    case LegSpec::Type::kGreatCircle:
-      return "great_circle";
-    case LegSpec::Type::kTurn:
-      return "turn";
-    case LegSpec::Type::kSpeedChange:
-      return "speed_change";
-    case LegSpec::Type::kHold:
-      return "hold";
-    case LegSpec::Type::kClimb:
-      return "climb";
-  }
-  return "?";
-}
-
 void LegRouteSpec::validate(const std::string& prefix) const {
   requireAngleRange(prefix + ".start.lat_deg", lat0, -90.0, 90.0);
   requireAngleRange(prefix + ".start.lon_deg", lon0, -360.0, 360.0);
