@@ -90,13 +90,14 @@ class TmpDirCase(unittest.TestCase):
     def path(self, *p):
         return os.path.join(self.tmp, *p)
 
-    def check_with_cpp_loader(self, track_name, extra=""):
-        """simulate_library --check on a scenario beside the track: (rc, output)."""
+    def check_with_cpp_loader(self, track_name, extra="", duration=4):
+        """simulate_library --check on a scenario beside the track: (rc, output). The duration
+        must be within the track (a track shorter than the scenario is an error)."""
         scen = self.path("scenario.yaml")
         with open(scen, "w") as f:
-            f.write("name: from_bag\nduration: 4\nloop_rate: 10\noutput_interval: 1\n"
+            f.write("name: from_bag\nduration: %g\nloop_rate: 10\noutput_interval: 1\n"
                     "route:\n  type: track_file\n  file: %s\n  smoothing_time: 1\n%s"
-                    % (track_name, extra))
+                    % (duration, track_name, extra))
         p = subprocess.run([SIMULATE_LIBRARY, scen, "--check"], capture_output=True, text=True)
         return p.returncode, p.stdout + p.stderr
 
@@ -180,7 +181,7 @@ class ConvertTest(TmpDirCase):
         self.assertEqual(len(rows), 8)
         self.assertIn("1 fix(es) have no altitude (NaN): the height column is left out", stdout)
         if os.path.exists(SIMULATE_LIBRARY):
-            rc, out = self.check_with_cpp_loader("t.csv")
+            rc, out = self.check_with_cpp_loader("t.csv", duration=1)  # 8 fixes: 1.75 s
             self.assertEqual(rc, 0, out)
 
     def test_heading_topic(self):
@@ -203,7 +204,7 @@ class ConvertTest(TmpDirCase):
             self.assertTrue(0.0 <= float(row[4]) < 360.0, row)
         self.assertIn("headings from /heading (nearest stamp within 0.5 s)", stdout)
         if os.path.exists(SIMULATE_LIBRARY):
-            rc, out = self.check_with_cpp_loader("t.csv")
+            rc, out = self.check_with_cpp_loader("t.csv", duration=1)  # 8 fixes: 1.75 s
             self.assertEqual(rc, 0, out)
             self.assertIn("headings read from column 5 (heading)", out)
         # Fixes without a heading within the tolerance: an error, nothing written.
