@@ -66,9 +66,12 @@ void NavigationComputerNode::publish(const fai::NavigationSolution& s) {
     const double altitude = setup_.route->at(s.t, false).height;
     fix_pub_.publish(makeNavSatFix(m->header.stamp, fix_frame_, s.lat, s.lon, altitude, s.valid));
   }
-  if (tf_steps_.contains(s.step) && s.valid)  // an invalid solution has no position to show
+  if (tf_steps_.contains(s.step) && s.valid) {  // an invalid solution has no position to show
+    const double height = setup_.route->at(s.t, false).height;  // as nav/fix's altitude
     tf_->sendTransform(tfTransform(earth_frame_, platform_nav_frame_, m->header.stamp,
-                                   computedPosition_E(setup_.earth, s.lat, s.lon), s.C_PtoE));
+                                   computedPosition_E(setup_.earth, s.lat, s.lon, height),
+                                   s.C_PtoE));
+  }
   published_ = s.step;
   if (s.step > 0)
     progressed(s.step);  // t_0 is not progress of the loop

@@ -37,12 +37,12 @@ Vector3d truePosition_E(const EarthModel& earth, const VehicleState& s) {
   return earth.model == EarthShape::kWgs84 ? s.r_E : Vector3d(earth.R * s.n_E);
 }
 
-Vector3d computedPosition_E(const EarthModel& earth, double lat, double lon) {
+Vector3d computedPosition_E(const EarthModel& earth, double lat, double lon, double height) {
   if (earth.model != EarthShape::kWgs84)
     return earth.R * upFromLatLon(lat, lon);
   Vector3d r;
   Matrix3d C;
-  wgs84Forward(lat, lon, 0.0, &r, &C);
+  wgs84Forward(lat, lon, height, &r, &C);
   return r;
 }
 

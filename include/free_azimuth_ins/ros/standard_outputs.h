@@ -28,9 +28,10 @@ geometry_msgs::TransformStamped tfTransform(const std::string& parent, const std
 
 // ECEF position of the true vehicle: R n_E on the sphere, r_E on WGS-84.
 Vector3d truePosition_E(const EarthModel& earth, const VehicleState& s);
-// ECEF position of a computed latitude and longitude (height 0): R n(lat, lon) on the sphere;
-// on WGS-84 the computed angles read as geodetic (as the monitor reads them).
-Vector3d computedPosition_E(const EarthModel& earth, double lat, double lon);
+// ECEF position of a computed latitude and longitude: R n(lat, lon) on the sphere; on WGS-84
+// the computed angles read as geodetic (as the monitor reads them) at `height` above the
+// ellipsoid (the height the computer takes from outside, as nav/fix's altitude).
+Vector3d computedPosition_E(const EarthModel& earth, double lat, double lon, double height);
 
 // The vehicle's attitude as the instrument gives it, from its own quantities only: the gimbal
 // angles (C_PtoB = Rx(q1) Ry(q2) Rz(q3), gimbals.h) and the computed platform C_PtoE, so
