@@ -113,6 +113,17 @@ void NavErrorMonitorNode::processSamples() {
     const boost::shared_ptr<msg::NavigationErrors> e(new msg::NavigationErrors);
     toMsg(s.errors, e.get());
     errors_pub_.publish(e);
+    if (attitude_pub_ && s.nav.valid) {
+      // From the instrument's own quantities only (gimbal angles, computed C_PtoE, lat, lon).
+      const InstrumentAttitude a = instrumentAttitude(s.platform, s.nav);
+      const ros::Time stamp(s.nav.t);
+      attitude_pub_.publish(makeAttitudeImu(stamp, base_frame_, a));
+      // The height from outside, as nav/fix's altitude (the scheme has no vertical channel).
+      const double height = setup_.route->at(s.nav.t, false).height;
+      odom_pub_.publish(makeOdometry(stamp, earth_frame_, base_frame_,
+                                     computedPosition_E(setup_.earth, s.nav.lat, s.nav.lon, height),
+                                     a.C_BtoE));
+    }
     progressed(next_sample_);
     const ros::WallTime now = ros::WallTime::now();
     if (progress_interval_ > 0 && (now - last_print_).toSec() >= progress_interval_) {
@@ -120,17 +131,6 @@ void NavErrorMonitorNode::processSamples() {
       const double wall = (now - start_wall_).toSec();
       ROS_INFO("t = %.0f s (%.1f%%), %.0fx real time, position error %.3g m", s.truth.t,
                100.0 * double(next_sample_) / double(std::max<int64_t>(1, last_step_)),
-    if (attitude_pub_ && s.nav.valid) {
-      // From the instrument's own quantities only (gimbal angles, computed C_PtoE, lat, lon).
-      const InstrumentAttitude a = instrumentAttitude(s.platform, s.nav);
-      const ros::Time stamp(s.nav.t);
-      attitude_pub_.publish(makeAttitudeImu(stamp, base_frame_, a));
-      odom_pub_.publish(makeOdometry(stamp, earth_frame_, base_frame_,
-                                     computedPosition_E(setup_.earth, s.nav.lat, s.nav.lon, height),
-                                     a.C_BtoE));
-    }
-      // The height from outside, as nav/fix's altitude (the scheme has no vertical channel).
-      const double height = setup_.route->at(s.nav.t, false).height;
                s.truth.t / wall, s.errors.position_error);
       if (csv_)
         csv_->flush();
