@@ -6,13 +6,15 @@ exchange orders 0, 1 and 3 (and once at order 0 with exchange_moments_only) thro
 `simulate --library` (the ROS-free batch loop), the composed suite (default) and separate
 processes (`--separate`), and checks that each ROS mode's results.csv equals the library's byte
 for byte and that summary.yaml agrees on every key but the run's mode and timing. The whole
-matrix runs, separate mode included: each ROS run costs about 4 s, mostly roslaunch's start-up,
-and two run at a time (~2-3 min on the 2-core machine).
+matrix runs, separate mode included (no subset needed): a run costs 0.3 s (library), 4.2 s
+(composed) or 5.1 s wall (separate), mostly roslaunch's start-up, and 7.5 CPU-s for the three;
+two run at a time. 10 scenarios, 93 runs: ~2.5 min on the idle 2-core machine (~4 CPU-min),
+longer when other jobs share the cores.
 
 Shortened copies (written to a temporary directory, the exchange order set in each):
 - duration 120 s, loop_rate 10 Hz (or the scenario's own rate if lower), output_interval 10 s
-  (at least one step); the scenario's route type, pendulum model, navigation form, earth,
-  scheme and initial errors are kept as they are;
+  (both whole numbers of steps); the scenario's route type, pendulum model, navigation form,
+  earth, scheme and initial errors are kept as they are;
 - legs routes: each great_circle or hold leg is cut to at most 30 s (a distance leg becomes a
   30 s leg), so the turns, speed changes and accelerations that make a scenario what it is
   start inside the 120 s (the loader accepts a route longer than the run);
@@ -76,7 +78,7 @@ def shortened(path, order, moments_only=False):
     rate = min(MAX_RATE, float(doc.get("loop_rate", 100.0)))
     doc["loop_rate"] = rate
     doc["duration"] = max(1, round(DURATION * rate)) / rate  # a whole number of steps
-    doc["output_interval"] = max(OUTPUT_INTERVAL, 1.0 / rate)
+    doc["output_interval"] = max(1, round(OUTPUT_INTERVAL * rate)) / rate  # whole steps too
     doc["exchange_order"] = order
     doc["exchange_moments_only"] = moments_only
     route = doc["route"]
