@@ -97,8 +97,12 @@ std::string quotedBound(double v, bool up, Ok ok) {
   const double p = std::pow(10.0, std::floor(std::log10(v)) - 2.0);
   double m = up ? std::ceil(v / p) : std::floor(v / p);
   for (int i = 0; i < 10; ++i, m += up ? 1.0 : -1.0) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.3g", m * p);
+    char buf[40];  // whole numbers up to 1e7 in full ("4000", not "4e+03")
+    const double x = m * p;
+    if (x >= 1.0 && x < 1e7 && std::fabs(x - std::round(x)) < 1e-9 * x)
+      std::snprintf(buf, sizeof buf, "%.0f", std::round(x));
+    else
+      std::snprintf(buf, sizeof buf, "%.3g", x);
     if (ok(std::strtod(buf, nullptr)))
       return buf;
   }

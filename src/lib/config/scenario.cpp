@@ -28,11 +28,11 @@ void Scenario::validate() const {
   {  // rows are written every round(output_interval * loop_rate) steps: no silent rounding
     const double n_out = output_interval * loop_rate;
     if (std::fabs(n_out - std::round(n_out)) > 1e-6 * std::max(1.0, n_out))
-      throw ConfigError("output_interval", formatValue(output_interval),
-                        "must be a whole number of loop steps (1/loop_rate = " +
-                            formatValue(1.0 / loop_rate) + " s): the nearest are " +
-                            formatValue(std::floor(n_out) / loop_rate) + " s and " +
-                            formatValue(std::ceil(n_out) / loop_rate) + " s");
+      throw ConfigError(
+          "output_interval", formatValue(output_interval),
+          "must be a whole number of loop steps (1/loop_rate = " + formatValue(1.0 / loop_rate) +
+              " s): the nearest are " + formatValue(std::floor(n_out) / loop_rate) + " s and " +
+              formatValue(std::ceil(n_out) / loop_rate) + " s");
   }
   if (!std::isnan(g))
     requirePositive("scheme.g", g);

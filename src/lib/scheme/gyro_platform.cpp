@@ -84,21 +84,21 @@ void GyroPlatformSpec::validateStep(const std::string& prefix, double loop_step)
     return g.substeps(loop_step) <= kMaxGyroSubsteps;
   };
   const std::string fix =
-      room > 0.0 ? std::string(key[i]) + " <= " + quotedBound(max_value[i], false, fits) + " " +
-                       unit[i] + " (the other settings as given)"
-                 : std::string("no value of ") + key[i] +
-                       " fits (the other settings alone are too stiff)";
-  const std::string rate = quotedBound(total / (kMaxGyroSubsteps * kSubstepRate), true,
-                                       [&](double f) { return substeps(1.0 / f) <= kMaxGyroSubsteps; });
-  throw ConfigError(prefix + ".stabilisation." + key[i], formatValue(value[i]),
-                    "too stiff for the loop step " + formatValue(loop_step) + " s (loop_rate " +
-                        formatValue(1.0 / loop_step) +
-                        " Hz): the pick-off loop and bearing friction reach " +
-                        quotedBound(total, true, [](double) { return true; }) + " 1/s, " +
-                        formatValue(n) + " RK4 substeps per loop step, above the " +
-                        formatValue(kMaxGyroSubsteps) + " allowed; at this loop rate " + fix +
-                        "; or raise loop_rate to at least " + rate + " Hz" +
-                        (i == 1 ? ", or coulomb_rate_scale" : "") + ", or scheme.H");
+      room > 0.0
+          ? std::string(key[i]) + " <= " + quotedBound(max_value[i], false, fits) + " " + unit[i] +
+                " (the other settings as given)"
+          : std::string("no value of ") + key[i] + " fits (the other settings alone are too stiff)";
+  const std::string rate =
+      quotedBound(total / (kMaxGyroSubsteps * kSubstepRate), true,
+                  [&](double f) { return substeps(1.0 / f) <= kMaxGyroSubsteps; });
+  throw ConfigError(
+      prefix + ".stabilisation." + key[i], formatValue(value[i]),
+      "too stiff for the loop step " + formatValue(loop_step) + " s (loop_rate " +
+          formatValue(1.0 / loop_step) + " Hz): the pick-off loop and bearing friction reach " +
+          quotedBound(total, true, [](double) { return true; }) + " 1/s, " + formatValue(n) +
+          " RK4 substeps per loop step, above the " + formatValue(kMaxGyroSubsteps) +
+          " allowed; at this loop rate " + fix + "; or raise loop_rate to at least " + rate +
+          " Hz" + (i == 1 ? ", or coulomb_rate_scale" : "") + ", or scheme.H");
 }
 
 GyroPlatform::GyroPlatform(const GyroPlatformSpec& spec, const Quaterniond& q_PtoI0,

@@ -30,13 +30,16 @@ namespace {
 constexpr double kSubstepsPerPeriod = 40.0;
 // The fastest mode's rate over wn: 1 up to critical damping, z + sqrt(z^2 - 1) beyond (RK4 is
 // unstable above |lambda dt| = 2.78: the overdamped fast mode must be resolved too).
-double fastFactor(double z) { return z > 1.0 ? z + std::sqrt(z * z - 1.0) : 1.0; }
+double fastFactor(double z) {
+  return z > 1.0 ? z + std::sqrt(z * z - 1.0) : 1.0;
+}
 }  // namespace
 
 double PendulumSensorsSpec::substeps(double loop_step) const {
   if (dynamics != Dynamics::kSecondOrder)
     return 0.0;
-  return std::max(1.0, std::ceil(loop_step / (period / (kSubstepsPerPeriod * fastFactor(damping)))));
+  return std::max(1.0,
+                  std::ceil(loop_step / (period / (kSubstepsPerPeriod * fastFactor(damping)))));
 }
 
 void PendulumSensorsSpec::validateStep(const std::string& prefix, double loop_step) const {
@@ -44,12 +47,12 @@ void PendulumSensorsSpec::validateStep(const std::string& prefix, double loop_st
   if (n <= kMaxPendulumSubsteps)
     return;
   const double f = fastFactor(damping);
-  const std::string lo = quotedBound(loop_step * kSubstepsPerPeriod * f / kMaxPendulumSubsteps,
-                                     true, [&](double T) {
-                                       PendulumSensorsSpec p = *this;
-                                       p.period = T;
-                                       return p.substeps(loop_step) <= kMaxPendulumSubsteps;
-                                     });
+  const std::string lo =
+      quotedBound(loop_step * kSubstepsPerPeriod * f / kMaxPendulumSubsteps, true, [&](double T) {
+        PendulumSensorsSpec p = *this;
+        p.period = T;
+        return p.substeps(loop_step) <= kMaxPendulumSubsteps;
+      });
   const std::string hi =
       quotedBound(kSubstepsPerPeriod * f / (period * kMaxPendulumSubsteps), true,
                   [&](double rate) { return substeps(1.0 / rate) <= kMaxPendulumSubsteps; });
@@ -59,9 +62,9 @@ void PendulumSensorsSpec::validateStep(const std::string& prefix, double loop_st
           formatValue(1.0 / loop_step) + " Hz): the second-order pendulums take " +
           formatValue(kSubstepsPerPeriod) + " RK4 substeps per period" +
           (damping > 1.0 ? " of their fast mode (damping " + formatValue(damping) + ")" : "") +
-          ", " + formatValue(n) + " per loop step, above the " +
-          formatValue(kMaxPendulumSubsteps) + " allowed; at this loop rate period >= " + lo +
-          " s; or raise loop_rate to at least " + hi + " Hz, or use dynamics: equilibrium");
+          ", " + formatValue(n) + " per loop step, above the " + formatValue(kMaxPendulumSubsteps) +
+          " allowed; at this loop rate period >= " + lo + " s; or raise loop_rate to at least " +
+          hi + " Hz, or use dynamics: equilibrium");
 }
 
 Eigen::Vector2d pendulumEquilibrium(const PendulumSensorsSpec& spec, const Vector3d& f) {
