@@ -219,7 +219,8 @@ add_custom_target(installed_targets)
 add_dependencies(installed_targets ${FAI_INSTALLED_LIBRARIES} ${FAI_INSTALLED_PROGRAMS}
   ${PROJECT_NAME}_generate_messages)
 # The user-facing scripts (the others, make_screenshots.py and the set-up scripts, work from the
-# source tree only). simulate runs bag_to_track from its own directory: both go here.
+# source tree only). simulate runs bag_to_track from its own directory: both go here;
+# correction_integrators.py is the Python block simulate.launch replace:= runs.
 catkin_install_python(PROGRAMS
     scripts/simulate
     scripts/record_run
@@ -227,7 +228,12 @@ catkin_install_python(PROGRAMS
     scripts/play_bag
     scripts/report.py
     scripts/make_urdf.py
+    scripts/correction_integrators.py
+    scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# report.py imports the fai_report package from its own directory.
+install(DIRECTORY scripts/fai_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)

@@ -158,7 +158,7 @@ class InstallTest(unittest.TestCase):
         for name in ("composed_suite", "vehicle_motion", "gyro_platform", "pendulum_sensors",
                      "correction_integrators", "navigation_computer", "nav_error_monitor",
                      "platform_visualizer", "simulate_library", "simulate", "record_run",
-                     "bag_to_track", "report.py", "make_urdf.py"):
+                     "bag_to_track", "report.py", "make_urdf.py", "correction_integrators.py"):
             path = os.path.join(self.libexec, name)
             self.assertTrue(os.path.isfile(path) and os.access(path, os.X_OK),
                             "not installed as a program: %s" % path)
@@ -169,6 +169,7 @@ class InstallTest(unittest.TestCase):
             self.assertTrue(os.path.isfile(os.path.join(self.share, rel)),
                             "not installed: share/%s/%s" % (PKG, rel))
         for rel in ("include/%s/loop/closed_loop.h" % PKG, "include/%s/PlatformState.h" % PKG,
+                    "lib/%s/fai_report/__init__.py" % PKG,
                     "lib/python3/dist-packages/%s/msg/_PlatformState.py" % PKG):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, rel)),
                             "not installed: %s" % rel)
