@@ -84,8 +84,19 @@ NavErrorMonitorNode::NavErrorMonitorNode(const ros::NodeHandle& nh, const ros::N
 
 NavErrorMonitorNode::~NavErrorMonitorNode() {
   // Shut down before the end (Ctrl-C, a node gone): what was computed stays on disk.
-  if (!finished_ && csv_)
-    finish(true, "stopped before the end of the scenario");
+  if (!finished_ && csv_) {
+    // roslaunch stops the nodes as soon as its master dies, often before the watch has seen
+    // it: say so rather than "stopped" (a Ctrl-C stops the nodes while the master still runs).
+    if (!composed_ && !Heartbeats::masterReachable()) {
+      const std::string why = "the ROS master (" + ros::master::getURI() +
+                              ") stopped answering: it was killed or has exited";
+      ROS_ERROR("nav_error_monitor: %s; ending the run", why.c_str());
+      failed_node_ = "master";
+      finish(true, why);
+    } else {
+      finish(true, "stopped before the end of the scenario");
+    }
+  }
 }
 
 void NavErrorMonitorNode::processSamples() {
@@ -205,10 +216,10 @@ void NavErrorMonitorNode::maybeShutdown() {
 constexpr double kHeartbeatTimeout = 3.0;
 
 void NavErrorMonitorNode::onWatch(const ros::WallTimerEvent&) {
-  // The master, once a second, outside the lock (an XML-RPC call): a refused connection fails
+  // The master, once a second, outside the lock (a TCP connect): a refused connection fails
   // at once. Without it no node can connect or look anything up, and roslaunch ends the run.
   const bool check_master = !composed_ && !finished_ && (++watch_ticks_ % 2 == 0);
-  const bool master_ok = !check_master || ros::master::check();
+  const bool master_ok = !check_master || Heartbeats::masterReachable();
   const std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (finished_)
     return maybeShutdown();

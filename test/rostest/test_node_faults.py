@@ -147,8 +147,8 @@ class MessageFaults(unittest.TestCase):
     def test_nan_repeat_foreign_and_gap(self):
         rospy.set_param("/free_azimuth_ins/scenario", SHORT)
         solutions, diag = [], []
-        rospy.Subscriber("/nav/solution", NavigationSolution, solutions.append)
-        rospy.Subscriber("/diagnostics", DiagnosticArray, diag.append)
+        subs = [rospy.Subscriber("/nav/solution", NavigationSolution, solutions.append),
+                rospy.Subscriber("/diagnostics", DiagnosticArray, diag.append)]
         foreign = rospy.Publisher("/integrators/moments", CorrectionMoments, queue_size=10)
         node = subprocess.Popen([util.library_binary("navigation_computer"),
                                  "__name:=navigation_computer", "_sample_subscribers:=0",
@@ -206,6 +206,11 @@ class MessageFaults(unittest.TestCase):
                 inj.close()
             if node.poll() is None:
                 node.kill()
+            for x in subs + [foreign]:
+                x.unregister()
+            # Its private parameters (sample_subscribers 0, stall_timeout 100) stay on the
+            # server: a later suite run's navigation_computer would read them.
+            rospy.delete_param("/navigation_computer")
 
 
 class SeparateRun:
@@ -243,6 +248,8 @@ class SeparateRun:
         if self.launch.poll() is None:
             os.killpg(self.launch.pid, signal.SIGINT)
             self.launch.wait(timeout=30)
+        if os.environ.get("FAI_TEST_VERBOSE"):
+            sys.stderr.write(self.launch.stdout.read() if not self.launch.stdout.closed else "")
 
 
 class NodeDisappears(unittest.TestCase):

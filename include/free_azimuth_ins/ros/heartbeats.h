@@ -7,8 +7,13 @@
 // Header-only: used by the monitor alone.
 #pragma once
 
+#include <fcntl.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -40,6 +45,35 @@ class Heartbeats {
     char h[256] = {0};
     ::gethostname(h, sizeof(h) - 1);
     return h;
+  }
+
+  // Whether the master's port still accepts a connection (within 1 s). A plain TCP connect,
+  // not ros::master::check(): that is an XML-RPC call, unusable once the node is shutting down
+  // (when roslaunch, seeing its master die, stops the nodes).
+  static bool masterReachable() {
+    addrinfo hints{}, *res = nullptr;
+    hints.ai_socktype = SOCK_STREAM;
+    const std::string port = std::to_string(ros::master::getPort());
+    if (::getaddrinfo(ros::master::getHost().c_str(), port.c_str(), &hints, &res) != 0 || !res)
+      return false;
+    bool ok = false;
+    for (addrinfo* a = res; a && !ok; a = a->ai_next) {
+      const int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK, a->ai_protocol);
+      if (fd < 0)
+        continue;
+      if (::connect(fd, a->ai_addr, a->ai_addrlen) == 0) {
+        ok = true;
+      } else if (errno == EINPROGRESS) {
+        pollfd p{fd, POLLOUT, 0};
+        int err = 0;
+        socklen_t len = sizeof(err);
+        ok = ::poll(&p, 1, 1000) == 1 && ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len) == 0 &&
+             err == 0;
+      }
+      ::close(fd);
+    }
+    ::freeaddrinfo(res);
+    return ok;
   }
 
   // Listens for the statuses of `nodes` ("free_azimuth_ins: <node>", hardware_id <node>).
