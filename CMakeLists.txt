@@ -182,14 +182,32 @@ endif()
 # platform_visualizer: tf2 frames and rviz markers for launch/view.launch. liburdfdom directly
 # (not the catkin urdf package, whose ROS 2 pluginlib breaks this build).
 find_package(urdfdom REQUIRED)
+# The robot_description check, pure (no ROS): the node and its gtest link it.
+add_library(free_azimuth_ins_urdf_check STATIC src/ros/robot_description_check.cpp)
+target_include_directories(free_azimuth_ins_urdf_check PUBLIC include ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(free_azimuth_ins_urdf_check PUBLIC ${urdfdom_LIBRARIES})
 add_executable(platform_visualizer
   src/ros/platform_visualizer_node.cpp
+  src/ros/close_up_markers.cpp
+  src/ros/globe_markers.cpp
+  src/ros/globe_view.cpp
+  src/ros/marker_util.cpp
   src/nodes/platform_visualizer_main.cpp
 )
-target_include_directories(platform_visualizer PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(platform_visualizer free_azimuth_ins_ros ${urdfdom_LIBRARIES}
+target_link_libraries(platform_visualizer free_azimuth_ins_ros free_azimuth_ins_urdf_check
   ${catkin_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_robot_description test/test_robot_description.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET test_robot_description)
+    target_link_libraries(test_robot_description free_azimuth_ins_urdf_check yaml-cpp gtest_main)
+  endif()
+  # The globe view's camera: Eigen geometry only.
+  catkin_add_gtest(test_globe_view test/test_globe_view.cpp src/ros/globe_view.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET test_globe_view)
+    target_link_libraries(test_globe_view free_azimuth_ins_core gtest_main)
+  endif()
   find_package(rostest REQUIRED)
   foreach(t robot_description_errors view_tf rviz_screenshot node_params)
     add_rostest(test/rostest/${t}.test DEPENDENCIES platform_visualizer)

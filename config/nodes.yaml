@@ -119,7 +119,12 @@ platform_visualizer:         # not part of the loop: it has none of the common p
   track_interval: 10.0       # s of simulated time, [0, 1e7]: between track points
   max_track_points: 5000     # [2, 1e7]: per track (the oldest go)
   globe_scale: 1.0e-6        # [1e-12, 1]: globe units (rviz metres) per metre
-  globe_marker_size: 0.002   # globe units, [1e-9, 1e6]: line widths, dots, text
+  globe_marker_scale: 0.008  # [1e-6, 1]: line widths and dots on the globe per unit of the globe
+                             #   view camera's distance
+  globe_view_radius: 5000.0  # m, [1, 2e7]: the least half-size of the area the globe view frames
+                             #   around the track's centre (or the vehicle)
+  globe_follow: false        # the globe view follows the vehicle (framing globe_view_radius around
+                             #   it) instead of framing the whole track
   arrow_length: 0.4          # m, [0.01, 100]: the verticals' arrows in the close-up
   apparent_vertical_gain: 1.0 # [1, 10000]: exaggeration of the pendulums' angles (display only)
   stale_timeout: 2.0         # s of wall time, [0.1, 3600]: without a new step, say what is missing
@@ -138,3 +143,5 @@ platform_visualizer:         # not part of the loop: it has none of the common p
   platform_nav_frame: platform_nav # the platform as the navigation computer believes it
   globe_frame: globe         # the scaled globe (its own tree)
   globe_vehicle_frame: globe_vehicle # the vehicle on the globe
+  globe_view_frame: globe_view # the globe view's camera on the globe (rviz/globe.rviz's fixed
+                             #   frame)

@@ -3,13 +3,14 @@
      tracks, position error, tilt).
   roslaunch free_azimuth_ins view.launch [scenario:=<file>] [realtime_factor:=60]
             [view:=both|platform|globe] [output_dir:=<dir>] [composed:=true] [interval:=0.1]
-            [housing_gain:=20]
+            [housing_gain:=20] [follow:=false]
   scenario: default config/scenarios/ship_watch.yaml (2 h of a rolling, turning ship).
   realtime_factor: paces the suite (60: a ship's turns at a watchable speed; the roll sway is
     quicker to watch at 5 or 10).
   view: which rviz windows to open (both: two instances).
   interval: simulated seconds between the pictures (joint states, frames, markers).
   rviz: false starts everything but rviz (for tests that start their own).
+  follow: true, the globe view follows the vehicle; false, it frames the whole track.
   The views stay up when the run ends; closing an rviz window ends everything. -->
 <launch>
   <arg name="scenario" default="$(find free_azimuth_ins)/config/scenarios/ship_watch.yaml"/>
@@ -27,6 +28,8 @@
   <!-- The housings' precession (a fraction of a degree) drawn 20 times larger, so that the pairs
        are seen to turn; the close-up's text gives the true angles. 1: true to scale. -->
   <arg name="housing_gain" default="20"/>
+  <!-- The globe view follows the vehicle (true) or frames the whole track (false). -->
+  <arg name="follow" default="false"/>
 
   <include file="$(find free_azimuth_ins)/launch/simulate.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -47,5 +50,6 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="rviz_args" value="$(arg rviz_args)"/>
     <arg name="housing_gain" value="$(arg housing_gain)"/>
+    <arg name="follow" value="$(arg follow)"/>
   </include>
 </launch>

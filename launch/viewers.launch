@@ -5,8 +5,8 @@
   between the pictures; urdf, joint_prefix: the platform's description (a URDF made by
   scripts/make_urdf.py with a name prefix needs joint_prefix set to it); rviz: false starts
   everything but rviz (tests that start their own); rviz_args: extra rviz options (e.g.
-  the full-screen option, as scripts/make_screenshots.py). Closing an rviz window ends the
-  launch. -->
+  the full-screen option, as scripts/make_screenshots.py); follow: the globe view follows the
+  vehicle (default: it frames the whole track). Closing an rviz window ends the launch. -->
 <launch>
   <arg name="view" default="both"/>
   <arg name="interval" default="0.1"/>
@@ -16,6 +16,8 @@
   <arg name="rviz_args" default=""/>
   <!-- Exaggeration of the housings' precession in the picture (display only). -->
   <arg name="housing_gain" default="1"/>
+  <!-- The globe view follows the vehicle instead of framing the whole track. -->
+  <arg name="follow" default="false"/>
   <!-- A misspelt view stops roslaunch here with this arg's name in the message. -->
   <arg name="view_must_be_both_platform_or_globe"
        value="$(eval view in ('both', 'platform', 'globe') or view_must_be_both_platform_or_globe)"/>
@@ -36,6 +38,7 @@
     <param name="interval" value="$(arg interval)" type="double"/>
     <param name="joint_prefix" value="$(arg joint_prefix)"/>
     <param name="housing_angle_gain" value="$(arg housing_gain)" type="double"/>
+    <param name="globe_follow" value="$(arg follow)" type="bool"/>
   </node>
 
   <group if="$(arg rviz)">

@@ -156,7 +156,14 @@ const std::vector<ParamSpec>& platformVisualizerParams() {
       P::number("track_interval", 10.0, 0.0, 1e7, "s of simulated time", "between track points"),
       P::integer("max_track_points", 5000, 2, 10000000, "", "per track (the oldest go)"),
       P::number("globe_scale", 1e-6, 1e-12, 1.0, "", "globe units (rviz metres) per metre"),
-      P::number("globe_marker_size", 0.002, 1e-9, 1e6, "globe units", "line widths, dots, text"),
+      P::number("globe_marker_scale", 0.008, 1e-6, 1.0, "",
+                "line widths and dots on the globe per unit of the globe view camera's distance"),
+      P::number("globe_view_radius", 5000.0, 1.0, 2e7, "m",
+                "the least half-size of the area the globe view frames around the track's centre "
+                "(or the vehicle)"),
+      P::boolean("globe_follow", false,
+                 "the globe view follows the vehicle (framing globe_view_radius around it) "
+                 "instead of framing the whole track"),
       P::number("arrow_length", 0.40, 0.01, 100.0, "m", "the verticals' arrows in the close-up"),
       P::number("apparent_vertical_gain", 1.0, 1.0, 1e4, "",
                 "exaggeration of the pendulums' angles (display only)"),
@@ -179,6 +186,8 @@ const std::vector<ParamSpec>& platformVisualizerParams() {
               "the platform as the navigation computer believes it"),
       P::text("globe_frame", "globe", "the scaled globe (its own tree)"),
       P::text("globe_vehicle_frame", "globe_vehicle", "the vehicle on the globe"),
+      P::text("globe_view_frame", "globe_view",
+              "the globe view's camera on the globe (rviz/globe.rviz's fixed frame)"),
   };
   return t;
 }

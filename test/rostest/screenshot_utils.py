@@ -4,7 +4,7 @@ Hues are in degrees from -180 to 180 (red at 0, so that its band does not wrap).
 
 Colour classes are hue bands of saturated, not too dark pixels: rviz shades the model with
 its light, which changes brightness and a little saturation but keeps the hue of each
-material (urdf/free_azimuth_platform.urdf) and of each marker (platform_visualizer_node.cpp).
+material (urdf/free_azimuth_platform.urdf) and of each marker (close_up_markers.cpp, globe_markers.cpp).
 """
 import os
 import subprocess
@@ -18,7 +18,7 @@ CLASSES = {
     "housings_3_4_green": (110.0, 135.0, 0.6, 0.3),  # gyro_34_green 0.1 0.62 0.15
     "housings_5_6_gold": (38.0, 52.0, 0.7, 0.3),   # gyro_56_gold 0.85 0.65 0.05
     "platform_blue": (-150.0, -132.0, 0.6, 0.3),   # platform_blue 0.12 0.42 0.95 (218 deg)
-    "globe_surface": (-150.0, -132.0, 0.6, 0.2),   # kGlobe 0.1 0.3 0.62, alpha 0.8 (217 deg)
+    "globe_surface": (-150.0, -132.0, 0.6, 0.2),   # kGlobe 0.12 0.36 0.75, opaque (217 deg)
     "track_true_green": (120.0, 135.0, 0.7, 0.6),  # kTrackTrue 0.1 0.9 0.2 (unlit lines)
     "track_nav_orange": (28.0, 38.0, 0.8, 0.7),    # kTrackNav 1.0 0.55 0.0
 }

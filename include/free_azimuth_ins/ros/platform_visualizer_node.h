@@ -15,7 +15,8 @@
 // earth -> enu (the local level at the true position: the seed's xi-eta-zeta), earth ->
 // platform_nav (the platform as the computer believes it: R n(lat, lon), C_PtoE), and, in a
 // tree of its own, globe -> globe_vehicle (the true position and local level on the scaled
-// globe). robot_state_publisher adds base_link -> ... -> platform from /joint_states.
+// globe) and globe -> globe_view (the globe view's camera, globe_view.h: rviz/globe.rviz's
+// fixed frame). robot_state_publisher adds base_link -> ... -> platform from /joint_states.
 //
 // Not a SuiteNode: that class is the lockstep's machinery (step queues that stop the node on
 // a lost message, a stall watchdog, gated publishers), which a viewer that may drop
@@ -35,6 +36,8 @@
 
 #include "free_azimuth_ins/config/scenario.h"
 #include "free_azimuth_ins/math/rotation.h"
+#include "free_azimuth_ins/ros/close_up_markers.h"
+#include "free_azimuth_ins/ros/globe_view.h"
 #include "free_azimuth_ins/ros/messages.h"
 #include "free_azimuth_ins/ros/ros_params.h"
 
@@ -44,14 +47,6 @@ namespace ros_io {
 // The joints the suite publishes on /joint_states (gyro_platform, pendulum_sensors), without
 // the joint prefix; config/platform_joints.yaml lists the same.
 const std::vector<std::string>& publishedJointNames();
-
-// Checks a robot description against the joints the suite publishes (each name with
-// `prefix`), and that `base_frame` is its root link and `platform_frame` one of its links.
-// `param` is the parameter's resolved name, for the messages. Throws ConfigError naming the
-// parameter, and the joint or link at fault.
-void checkRobotDescription(const std::string& param, const std::string& urdf_xml,
-                           const std::string& prefix, const std::string& base_frame,
-                           const std::string& platform_frame);
 
 class PlatformVisualizerNode {
  public:
@@ -89,10 +84,12 @@ class PlatformVisualizerNode {
   // note: what is missing when no new step came for a while ("" normally).
   void drawStep(int64_t step, const Sample& s, const std::string& note);
   void drawWaiting();
-  void addDeviceLabels(visualization_msgs::MarkerArray* a) const;  // Fig. 3's numbers
   void sendTruthFrames(int64_t step, const Sample& s,
                        std::vector<geometry_msgs::TransformStamped>* tf);
   void publishGlobe(const Sample* s, const std::string& text, bool force);
+  // Moves the globe view's camera (~globe_view_frame) to frame the tracks and the position s
+  // (nullptr: the whole globe), or, with ~globe_follow, the disc around s.
+  void placeCamera(const Sample* s);
   std::string missingInput() const;
 
   ros::NodeHandle nh_, pnh_;
@@ -107,20 +104,25 @@ class PlatformVisualizerNode {
   double track_interval_ = 10.0;  // s of simulated time between track points
   size_t max_track_points_ = 5000;
   double globe_scale_ = 1e-6;
-  double globe_marker_size_ = 0.002;  // globe units (rviz metres): line widths, dots, text
-  double arrow_length_ = 0.40;        // m
-  double vertical_gain_ = 1.0;        // exaggeration of the apparent verticals' angles (display)
-  bool labels_ = true;                // Fig. 3's numbers on the bodies
-  double housing_gain_ = 1.0;         // exaggeration of the housings' precession (display only)
-  double stale_timeout_ = 2.0;        // s of wall time without a complete step: say what is missing
+  double globe_marker_scale_ = 0.008;  // line widths and dots per globe unit of camera distance
+  double globe_view_radius_ = 5000.0;  // m: the least half-size of what the globe view frames
+  bool globe_follow_ = false;          // the globe view follows the vehicle, not the whole track
+  double arrow_length_ = 0.40;         // m
+  double vertical_gain_ = 1.0;         // exaggeration of the apparent verticals' angles (display)
+  bool labels_ = true;                 // Fig. 3's numbers on the bodies
+  double housing_gain_ = 1.0;          // exaggeration of the housings' precession (display only)
+  double stale_timeout_ = 2.0;  // s of wall time without a complete step: say what is missing
   std::string earth_frame_, base_frame_, enu_frame_, platform_frame_, platform_nav_frame_,
-      globe_frame_, globe_vehicle_frame_;
+      globe_frame_, globe_vehicle_frame_, globe_view_frame_;
 
   ros::Subscriber truth_sub_, platform_sub_, pendulums_sub_, nav_sub_;
   ros::Publisher close_up_pub_, globe_pub_, globe_static_pub_, joints_pub_;
+  GlobeCamera camera_;                              // the globe view's, now
+  double static_size_ = 0.0;                        // the marker size of the globe_static sent
   bool static_has_position_ = false;                // the fine graticule is around the vehicle
   double static_lat_c_ = 0.0, static_lon_c_ = 0.0;  // its centre, whole degrees
   std::string joint_prefix_;
+  CloseUpStyle close_up_style_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster globe_tf_;
   ros::WallTimer timer_;

@@ -1,0 +1,77 @@
+#include "free_azimuth_ins/ros/marker_util.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fai {
+namespace ros_io {
+namespace viz {
+
+geometry_msgs::Point point(const Vector3d& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+const std_msgs::ColorRGBA kText = rgba(0.95f, 0.95f, 0.95f);
+
+visualization_msgs::Marker marker(const std::string& frame, const ros::Time& stamp,
+                                  const std::string& ns, int id, int type) {
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  return m;
+}
+
+geometry_msgs::TransformStamped makeTransform(const std::string& parent, const std::string& child,
+                                              const ros::Time& stamp, const Vector3d& r,
+                                              const Matrix3d& C_childToParent) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  t.transform.translation.x = r.x();
+  t.transform.translation.y = r.y();
+  t.transform.translation.z = r.z();
+  const Quaterniond q(orthonormalize(C_childToParent));
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
+}
+
+std::string clockText(double t) {
+  const long s = std::lround(std::floor(t));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.1f s (%ld:%02ld:%02ld)", t, s / 3600, (s / 60) % 60,
+                s % 60);
+  return buf;
+}
+
+std::string fmt(const char* f, double x) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+}  // namespace viz
+}  // namespace ros_io
+}  // namespace fai
