@@ -188,7 +188,7 @@ class MessageFaults(unittest.TestCase):
                             "the foreign message was not counted on /diagnostics")
             kv = status()[1]
             self.assertEqual(kv["rejected messages"], "3")
-            self.assertIn("/node_faults_test", kv["last foreign publisher"])
+            self.assertEqual(kv["last foreign publisher"], rospy.get_name())  # this test
             self.assertIn("a step from the future", kv["last rejection"])
             self.assertIn("not a lost message", kv["last rejection"])
             self.assertIsNone(node.poll(), "a foreign message stopped the node")
@@ -355,7 +355,7 @@ class NodeDiagnosis(unittest.TestCase):
                     wait(lambda: last_status(run.diag, node)[1].get("foreign messages") == "1",
                          10), node + " did not count the foreign message")
                 kv = last_status(run.diag, node)[1]
-                self.assertIn("/node_faults_test", kv["last foreign publisher"])
+                self.assertEqual(kv["last foreign publisher"], rospy.get_name())  # this test
                 self.assertIn("a step from the future", kv["last rejection"])
             self.assertTrue(util.wait_for_file(run.summary, 90), "the run did not end")
             s = util.read_summary(run.summary)
