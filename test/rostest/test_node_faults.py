@@ -10,7 +10,7 @@
   the run ends and results.csv and summary.yaml keep what was computed;
 - separate mode, the monitor's heartbeat watch (the nodes' /diagnostics at 4 Hz): gyro_platform
   killed with SIGKILL is named (console, /diagnostics, summary.yaml failed_node) within seconds
-  as gone, pendulum_sensors stopped with SIGSTOP as frozen;
+  as gone, pendulum_sensors stopped with SIGSTOP as frozen, a killed master as the master;
 - a publisher outside the suite on integrators/moments (a step from the future): rejected and
   counted as foreign by its consumers, not taken for a lost message; the run completes with the
   library's results. (A lone navigation_computer is fed by an injector named
@@ -216,7 +216,7 @@ class MessageFaults(unittest.TestCase):
 class SeparateRun:
     """simulate.launch in separate processes on the test's master, with /diagnostics kept."""
 
-    def __init__(self, scenario, *args):
+    def __init__(self, scenario, *args, env=None):
         self.out = tempfile.mkdtemp(prefix="fai_faults_")
         self.csv = os.path.join(self.out, "results.csv")
         self.summary = os.path.join(self.out, "summary.yaml")
@@ -226,7 +226,7 @@ class SeparateRun:
             ["roslaunch", "free_azimuth_ins", "simulate.launch", "scenario:=" + scenario,
              "composed:=false", "output_dir:=" + self.out] + list(args),
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-            start_new_session=True)
+            start_new_session=True, env=env)
 
     def rows(self):
         return sum(1 for _ in open(self.csv)) - 1 if os.path.exists(self.csv) else -1
@@ -336,6 +336,29 @@ class NodeDiagnosis(unittest.TestCase):
         finally:
             if pid:
                 os.kill(pid, signal.SIGCONT)
+            run.close()
+
+    def test_killed_master_is_named(self):
+        # A master of the run's own (the test's stays up): killed outright mid-run.
+        port = util.free_port()
+        env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
+        master = util.start_master(port, env)
+        run = SeparateRun(LONG, env=env)
+        try:
+            self.assertTrue(run.wait_rows(4), "the run did not start")
+            master.kill()
+            master.wait(timeout=10)
+            killed = time.time()
+            self.assertTrue(util.wait_for_file(run.summary, 30, newer_than=killed),
+                            "no summary after the master was killed")
+            s = util.read_summary(run.summary)
+            self.assertEqual(s["interrupted"], "true")
+            self.assertEqual(s.get("failed_node"), "master", s)
+            self.assertIn("the ROS master (http://localhost:%d" % port, s["note"])
+            self.assertIn("stopped answering", s["note"])
+        finally:
+            if master.poll() is None:
+                master.kill()
             run.close()
 
     def test_foreign_future_step_is_rejected_and_the_run_completes(self):
