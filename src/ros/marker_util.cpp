@@ -40,24 +40,6 @@ visualization_msgs::Marker marker(const std::string& frame, const ros::Time& sta
   return m;
 }
 
-geometry_msgs::TransformStamped makeTransform(const std::string& parent, const std::string& child,
-                                              const ros::Time& stamp, const Vector3d& r,
-                                              const Matrix3d& C_childToParent) {
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
-  t.child_frame_id = child;
-  t.transform.translation.x = r.x();
-  t.transform.translation.y = r.y();
-  t.transform.translation.z = r.z();
-  const Quaterniond q(orthonormalize(C_childToParent));
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
-  return t;
-}
-
 std::string clockText(double t) {
   const long s = std::lround(std::floor(t));
   char buf[64];

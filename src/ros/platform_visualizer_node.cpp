@@ -12,6 +12,7 @@
 #include "free_azimuth_ins/ros/marker_util.h"
 #include "free_azimuth_ins/ros/node_params.h"
 #include "free_azimuth_ins/ros/robot_description_check.h"
+#include "free_azimuth_ins/ros/standard_outputs.h"
 #include "free_azimuth_ins/ros/suite_node.h"  // topic and parameter names
 
 namespace fai {
@@ -304,12 +305,12 @@ void PlatformVisualizerNode::sendTruthFrames(int64_t step, const Sample& s,
   truth_frames_step_ = step;
   const GeoPosition g = latLonFromUp(s.n_E);
   const Matrix3d C_GtoE_true = C_GtoE(g.lat, g.lon);
-  tf->push_back(viz::makeTransform(earth_frame_, base_frame_, s.stamp, R_ * s.n_E, s.C_BtoE));
-  tf->push_back(viz::makeTransform(earth_frame_, enu_frame_, s.stamp, R_ * s.n_E, C_GtoE_true));
+  tf->push_back(tfTransform(earth_frame_, base_frame_, s.stamp, R_ * s.n_E, s.C_BtoE));
+  tf->push_back(tfTransform(earth_frame_, enu_frame_, s.stamp, R_ * s.n_E, C_GtoE_true));
   // The globe's tree is for display only, and latched (/tf_static, replaced at each step):
   // an rviz started after the run has ended still finds the vehicle on the globe.
-  globe_tf_.sendTransform(viz::makeTransform(globe_frame_, globe_vehicle_frame_, s.stamp,
-                                             globe_scale_ * R_ * s.n_E, C_GtoE_true));
+  globe_tf_.sendTransform(tfTransform(globe_frame_, globe_vehicle_frame_, s.stamp,
+                                      globe_scale_ * R_ * s.n_E, C_GtoE_true));
 }
 
 void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::string& note) {
@@ -318,8 +319,7 @@ void PlatformVisualizerNode::drawStep(int64_t step, const Sample& s, const std::
   sendTruthFrames(step, s, &tf);
   const Vector3d n_nav = upFromLatLon(s.lat_nav, s.lon_nav);
   if (fresh_tf) {
-    tf.push_back(
-        viz::makeTransform(earth_frame_, platform_nav_frame_, s.stamp, R_ * n_nav, s.C_PtoE_nav));
+    tf.push_back(tfTransform(earth_frame_, platform_nav_frame_, s.stamp, R_ * n_nav, s.C_PtoE_nav));
     // The same step's joints, for robot_state_publisher (positions only: the pendulums'
     // messages carry no rates).
     const boost::shared_ptr<sensor_msgs::JointState> js(new sensor_msgs::JointState);
@@ -414,9 +414,8 @@ void PlatformVisualizerNode::placeCamera(const Sample* s) {
     ups.push_back(s->n_E);
     camera_ = frameOnGlobe(ups, Rg, least);
   }
-  globe_tf_.sendTransform(viz::makeTransform(globe_frame_, globe_view_frame_,
-                                             s ? s->stamp : ros::Time(), camera_.eye,
-                                             camera_.C_viewToGlobe));
+  globe_tf_.sendTransform(tfTransform(globe_frame_, globe_view_frame_, s ? s->stamp : ros::Time(),
+                                      camera_.eye, camera_.C_viewToGlobe));
 }
 
 }  // namespace ros_io

@@ -5,7 +5,6 @@
 #include <string>
 
 #include <geometry_msgs/Point.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
 #include <std_msgs/ColorRGBA.h>
 #include <visualization_msgs/Marker.h>
@@ -25,11 +24,6 @@ extern const std_msgs::ColorRGBA kText;
 // An ADD marker of unit scale and identity pose.
 visualization_msgs::Marker marker(const std::string& frame, const ros::Time& stamp,
                                   const std::string& ns, int id, int type);
-
-// parent -> child at r (parent coordinates), with the child's axes C_childToParent.
-geometry_msgs::TransformStamped makeTransform(const std::string& parent, const std::string& child,
-                                              const ros::Time& stamp, const Vector3d& r,
-                                              const Matrix3d& C_childToParent);
 
 // "t = 12.3 s (0:00:12)".
 std::string clockText(double t);
