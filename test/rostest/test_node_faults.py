@@ -346,9 +346,9 @@ class NodeDiagnosis(unittest.TestCase):
         run = SeparateRun(LONG, env=env)
         try:
             self.assertTrue(run.wait_rows(4), "the run did not start")
+            killed = time.time()  # before: the monitor can write the summary within the wait
             master.kill()
             master.wait(timeout=10)
-            killed = time.time()
             self.assertTrue(util.wait_for_file(run.summary, 30, newer_than=killed),
                             "no summary after the master was killed")
             s = util.read_summary(run.summary)
