@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "free_azimuth_ins/config/config_error.h"
+#include "free_azimuth_ins/config/scenario_yaml.h"
 #include "free_azimuth_ins/loop/closed_loop.h"
 
 namespace fai_test {
@@ -148,6 +149,23 @@ template <class A, class B>
   return ::testing::AssertionFailure() << "max difference " << d << " > " << tol << "\n"
                                        << a << "\nvs\n"
                                        << b;
+}
+
+// Loads the scenario text `base` with `replace` substituted for `find`; returns the loader's
+// error text ("" if it loads).
+inline std::string scenarioErrorOf(const std::string& base, const std::string& find,
+                                   const std::string& replace) {
+  std::string text = base;
+  const size_t at = text.find(find);
+  if (at == std::string::npos)
+    return "test bug: '" + find + "' not in the base";
+  text.replace(at, find.size(), replace);
+  try {
+    fai::loadScenarioText(text, "case.yaml");
+  } catch (const fai::ConfigError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace fai_test

@@ -26,17 +26,7 @@ route:
 
 // Loads kBase with `replace` substituted for `find`; returns the error text ("" if none).
 std::string errorOf(const std::string& find, const std::string& replace) {
-  std::string text = kBase;
-  const size_t at = text.find(find);
-  if (at == std::string::npos)
-    return "test bug: '" + find + "' not in the base";
-  text.replace(at, find.size(), replace);
-  try {
-    loadScenarioText(text, "case.yaml");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return fai_test::scenarioErrorOf(kBase, find, replace);
 }
 
 ::testing::AssertionResult mentions(const std::string& msg,

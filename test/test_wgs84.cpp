@@ -242,18 +242,8 @@ route:
     - {type: great_circle, duration: 50}
     - {type: climb, to_height_m: 1000, rate_m_s: 10}
 )";
-  auto errorOf = [&](const std::string& find, const std::string& replace) -> std::string {
-    std::string text = base;
-    const size_t at = text.find(find);
-    if (at == std::string::npos)
-      return "test bug: '" + find + "' not in the base";
-    text.replace(at, find.size(), replace);
-    try {
-      loadScenarioText(text, "case.yaml");
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "";
+  auto errorOf = [&](const std::string& find, const std::string& replace) {
+    return scenarioErrorOf(base, find, replace);
   };
   EXPECT_EQ(errorOf("", ""), "");
   struct Case {
