@@ -165,6 +165,10 @@ def load_bag(path):
     try:
         bag = rosbag.Bag(path, "r")
     except rosbag.ROSBagUnindexedException:  # its recorder was killed before closing it
+        size = os.path.getsize(path)
+        if size < 4096 + 13:  # rosbag writes the magic line and a 4096-byte header record first
+            raise ReportError("%s: cannot read as a rosbag (%d bytes: too short to hold a bag "
+                              "header, so no reindex can repair it)" % (path, size))
         base = path[:-4] if path.endswith(".bag") else path
         raise ReportError("%s is not indexed: its recorder stopped without closing it (killed?)."
                           " Repair it with `rosbag reindex %s` (it keeps the original as "
