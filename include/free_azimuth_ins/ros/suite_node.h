@@ -23,7 +23,17 @@
 namespace fai {
 namespace ros_io {
 
-// Topic names (relative: remappable) and the parameter naming the scenario file.
+// Topic names (relative: remappable) and the parameter naming the scenario file. One name per
+// block (README, Architecture):
+//   block / node            library class          struct = message     topic
+//   vehicle_motion          VehicleMotion          VehicleTruth         vehicle/truth
+//   gyro_platform           GyroPlatform           PlatformState        platform/state
+//   pendulum_sensors        PendulumSensors        PendulumAngles       pendulums/angles
+//   correction_integrators  CorrectionIntegrators  CorrectionMoments    integrators/moments
+//   navigation_computer     NavigationComputer     NavigationSolution   nav/solution
+//   nav_error_monitor       NavErrorMonitor        NavigationErrors     monitor/errors
+//                                                  PlatformCourse       monitor/course
+// Each loop topic has a *_sample twin carrying the same message at the sample steps.
 namespace topics {
 constexpr const char* kTruth = "vehicle/truth";
 constexpr const char* kTruthSample = "vehicle/truth_sample";
